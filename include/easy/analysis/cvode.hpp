@@ -66,20 +66,21 @@ struct cvode_options {
 
 namespace detail {
 
-/// CVODE as the (model-independent) simulation driver sees it.
+template <class Sys>
 class cvode_adaptor {
  public:
-  using state = driver_state;
+  using state = typename Sys::state_type;
   static constexpr bool locates_events = true;
+  static constexpr int n = static_cast<int>(Sys::n_states);
 
-  cvode_adaptor(simulation_run& run, const simulation_options& o, const cvode_options& co)
-      : run_(&run), rhs_(run.rhs()), o_(o), co_(co), n_(static_cast<sunindextype>(run.n_states())),
-        x_(run.n_states(), 0.0) {
+  cvode_adaptor(simulation_run<Sys>& run, const simulation_options& o, const cvode_options& co)
+      : run_(&run), rhs_(run.rhs()), o_(o), co_(co) {
     if (SUNContext_Create(nullptr, &ctx_) != 0) throw simulation_error("easy::simulate_cvode: SUNContext_Create failed");
-    y_ = N_VNew_Serial(n_, ctx_);
+    y_ = N_VNew_Serial(n, ctx_);
     mem_ = CVodeCreate(co.method == cvode_method::bdf ? CV_BDF : CV_ADAMS, ctx_);
     if (y_ == nullptr || mem_ == nullptr) fail("cannot allocate CVODE's memory");
     CVodeSetErrHandlerFn(mem_, &cvode_adaptor::on_error, this);
+    x_.setZero();
     rootsfound_.assign(run.n_events(), 0);
   }
   cvode_adaptor(const cvode_adaptor&) = delete;
@@ -94,13 +95,13 @@ class cvode_adaptor {
   }
 
   void restart(const state& x, double t, bool) {
-    std::copy(x.begin(), x.end(), N_VGetArrayPointer(y_));
+    state_map(y_) = x;
     if (!initialized_) {
       check(CVodeInit(mem_, &cvode_adaptor::f, t, y_), "CVodeInit");
       check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
       check(CVodeSStolerances(mem_, o_.rtol, o_.atol), "CVodeSStolerances");
       if (co_.method == cvode_method::bdf) {
-        a_ = SUNDenseMatrix(n_, n_, ctx_);
+        a_ = SUNDenseMatrix(n, n, ctx_);
         ls_ = SUNLinSol_Dense(y_, a_, ctx_);
         if (a_ == nullptr || ls_ == nullptr) fail("cannot allocate the dense linear solver");
         check(CVodeSetLinearSolver(mem_, ls_, a_), "CVodeSetLinearSolver");
@@ -153,8 +154,7 @@ class cvode_adaptor {
     if (root_) check(CVodeGetRootInfo(mem_, rootsfound_.data()), "CVodeGetRootInfo");
     t_prev_ = t_;
     t_ = flag == CV_TSTOP_RETURN ? b : tret;
-    const double* y = N_VGetArrayPointer(y_);
-    std::copy(y, y + n_, x_.begin());
+    x_ = state_map(y_);
   }
 
   void interpolate(double t, state& x) {
@@ -166,7 +166,7 @@ class cvode_adaptor {
     CVodeGetCurrentTime(mem_, &tcur);
     CVodeGetLastStep(mem_, &hlast);
     const double lo = std::max(t_prev_, tcur - std::abs(hlast));
-    N_Vector out = N_VMake_Serial(n_, x.data(), ctx_);
+    N_Vector out = N_VMake_Serial(n, x.data(), ctx_);
     const int flag = CVodeGetDky(mem_, std::clamp(t, lo, tcur), 0, out);
     N_VDestroy(out);
     if (flag < 0) throw simulation_error("easy::simulate_cvode: CVodeGetDky failed: " + flag_name(flag));
@@ -183,10 +183,14 @@ class cvode_adaptor {
   [[nodiscard]] std::size_t cvode_steps() const { return base_.steps + current().steps; }
 
  private:
+  static Eigen::Map<state> state_map(N_Vector v) { return Eigen::Map<state>(N_VGetArrayPointer(v)); }
+
   static int f(double t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<cvode_adaptor*>(user);
     try {
-      self->rhs_.call(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), t);
+      state x = state_map(y), dx;
+      self->rhs_(x, dx, t);
+      state_map(ydot) = dx;
       return 0;
     } catch (...) {
       self->pending_ = std::current_exception();
@@ -197,7 +201,8 @@ class cvode_adaptor {
   static int g(double t, N_Vector y, double* gout, void* user) {
     auto* self = static_cast<cvode_adaptor*>(user);
     try {
-      self->run_->event_values(N_VGetArrayPointer(y), t, gout);
+      const state x = state_map(y);
+      self->run_->event_values(x, t, gout);
       return 0;
     } catch (...) {
       self->pending_ = std::current_exception();
@@ -208,17 +213,9 @@ class cvode_adaptor {
   static int jac(double t, N_Vector y, N_Vector fy, SUNMatrix j, void* user, N_Vector, N_Vector, N_Vector) {
     auto* self = static_cast<cvode_adaptor*>(user);
     try {
-      using vec = Eigen::VectorXd;
-      const Eigen::Index n = self->n_;
-      const vec x = Eigen::Map<const vec>(N_VGetArrayPointer(y), n);
-      const vec fx = Eigen::Map<const vec>(N_VGetArrayPointer(fy), n);
-      Eigen::Map<Eigen::MatrixXd> jm(SUNDenseMatrix_Data(j), n, n);
-      finite_difference_state_jacobian(
-          [self](const vec& a, vec& da, double ta) {
-            da.resize(a.size());
-            self->rhs_.call(a.data(), da.data(), ta);
-          },
-          x, t, fx, jm);
+      const state x = state_map(y), fx = state_map(fy);
+      Eigen::Map<Eigen::Matrix<double, n, n>> jm(SUNDenseMatrix_Data(j));
+      finite_difference_state_jacobian(self->rhs_, x, t, fx, jm);
       return 0;
     } catch (...) {
       self->pending_ = std::current_exception();
@@ -256,11 +253,10 @@ class cvode_adaptor {
   }
   [[noreturn]] static void fail(const std::string& what) { throw simulation_error("easy::simulate_cvode: " + what); }
 
-  simulation_run* run_;
-  checked_rhs rhs_;
+  simulation_run<Sys>* run_;
+  checked_rhs<Sys> rhs_;
   const simulation_options& o_;
   cvode_options co_;
-  sunindextype n_;
   SUNContext ctx_ = nullptr;
   N_Vector y_ = nullptr;
   SUNMatrix a_ = nullptr;
@@ -288,12 +284,10 @@ simulation_result<typename system<Model, double>::state_type> simulate_cvode(
     (void)co;
     return simulate<with_stiff>(sys, x0, o, on_event);  // nothing to integrate (and nothing stiff)
   } else {
-    const detail::simulated<sys_t> view(sys);
-    detail::simulation_run run = detail::start_run(view, sys, x0, o);
-    const detail::event_callback callback = detail::simulated<sys_t>::callback(on_event);
-    detail::cvode_adaptor st(run, o, co);
-    run.run(st, callback);
-    return detail::typed_result<typename sys_t::state_type>(run.finish(st));
+    detail::simulation_run<sys_t> run(sys, x0, o);
+    detail::cvode_adaptor<sys_t> st(run, o, co);
+    run.run(st, on_event);
+    return run.finish(st);
   }
 }
 

@@ -13,14 +13,10 @@
 ///                system (the model on a dual number) or finite differences
 /// SUNDIALS CVODE (BDF or Adams) is an optional backend: easy/analysis/cvode.hpp.
 ///
-/// What a call compiles. The driver (print schedule, recording, events, guards) and the rk4
-/// and dopri5 integrators do not depend on the model: they are compiled once per translation
-/// unit, however many models it simulates, and reach the model through a few function
-/// pointers (one call per right-hand-side evaluation; the fused right-hand side itself is one
-/// inlined function per model). The stiff integrator works on the model's own fixed-size state
-/// and compiles the whole model a second time, on a dual number, for its exact Jacobian: that
-/// doubles the build time of a typical translation unit, or more. So a call compiles rk4 and
-/// dopri5, and the stiff integrator only when it asks for it:
+/// What a call compiles. Every integrator that a call can select at run time is compiled for its
+/// model. The stiff one also compiles the whole model a second time, on a dual number, for its
+/// exact Jacobian: that doubles the build time of a typical translation unit, or more. So a call
+/// compiles rk4 and dopri5, and the stiff integrator only when it asks for it:
 ///
 ///   easy::simulate(sys, {.method = easy::integrator::dopri5});                        // rk4, dopri5
 ///   easy::simulate<easy::with_stiff>(sys, {.method = easy::integrator::rosenbrock4}); // all three
@@ -58,23 +54,22 @@
 /// `max_steps` accepted steps stop a run that makes no progress, and so do `max_events` state
 /// events in a row, each within 10 event_tol of the previous one (chattering).
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <memory>
 #include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include <memory>
 
 #include "easy/analysis/jacobian.hpp"
 #include "easy/analysis/rosenbrock.hpp"
 #include "easy/analysis/time_history.hpp"
 #include "easy/core/errors.hpp"
 #include "easy/core/system.hpp"
-#include "easy/core/warnings.hpp"
 #include "easy/detail/odeint.hpp"
 
 namespace easy {
@@ -182,162 +177,36 @@ inline void check_options(const simulation_options& o) {
       bad("the level of the event on '" + e.signal + "' must be finite");
   }
 }
-// ---- the model as the driver sees it -------------------------------------------------------------
-//
-// The driver below (print schedule, recording, time and state events, guards, and the rk4 and
-// dopri5 integrators) does not depend on the model: it is compiled once per translation unit,
-// however many models the unit simulates. It reaches the model through `simulated_model`, a
-// few function pointers that one small wrapper per model (model_calls<Sys>) fills in, and it
-// holds the state in a std::vector<double>. The fused right-hand side is still one inlined
-// function per model; the driver calls it through one pointer per evaluation.
-
-/// The driver's state vector.
-using driver_state = std::vector<double>;
-
-/// A fused system as the driver sees it.
-struct simulated_model {
-  void* sys = nullptr;
-  std::size_t n_states = 0;
-  const std::vector<std::string>* state_names = nullptr;
-  /// dxdt = f(x, t), on arrays of n_states values
-  void (*rhs)(const void* sys, const double* x, double* dxdt, double t) = nullptr;
-  /// the values of `count` resolved signals at (x, t), into out
-  void (*values)(const void* sys, const double* x, double t, const signal_ref* refs,
-                 std::size_t count, double* out) = nullptr;
-  /// the discrete updates at (x, t), which may change x; true if anything changed. Null when
-  /// the model has no update hooks.
-  bool (*update)(void* sys, double* x, double t) = nullptr;
-  void (*set_segment_end)(void* sys, double t) = nullptr;
-  warning_log* log = nullptr;
-};
-
-/// An event handler as the driver sees it: null, or a call that returns true to stop the run.
-struct event_callback {
-  void* handler = nullptr;
-  bool (*call)(void* handler, void* sys, const event_record& e, double* x) = nullptr;
-};
-
-template <class State>
-State load_state(const double* x) {
-  State s;
-  if constexpr (State::SizeAtCompileTime > 0) s = Eigen::Map<const State>(x);
-  return s;
-}
-template <class State>
-void store_state(const State& s, double* x) {
-  if constexpr (State::SizeAtCompileTime > 0) {
-    Eigen::Map<State> out(x);
-    out = s;
-  }
-}
-
-/// The per-model functions behind simulated_model.
-template <class Sys>
-struct model_calls {
-  using state = typename Sys::state_type;
-  static void rhs(const void* s, const double* x, double* dxdt, double t) {
-    static_cast<const Sys*>(s)->rhs_shared(x, dxdt, t);
-  }
-  static void values(const void* s, const double* x, double t, const signal_ref* refs,
-                     std::size_t count, double* out) {
-    const Sys& sys = *static_cast<const Sys*>(s);
-    const auto snap = sys.evaluate(load_state<state>(x), t);
-    for (std::size_t k = 0; k < count; ++k) out[k] = snap[refs[k]];
-  }
-  static bool update(void* s, double* x, double t) {
-    state xs = load_state<state>(x);
-    const bool changed = static_cast<Sys*>(s)->update(xs, t);
-    store_state(xs, x);
-    return changed;
-  }
-  static void set_segment_end(void* s, double t) { static_cast<Sys*>(s)->set_segment_end(t); }
-
-  template <class Handler>
-  static bool handle(void* h, void* s, const event_record& e, double* x) {
-    Handler& on_event = *static_cast<Handler*>(h);
-    Sys& sys = *static_cast<Sys*>(s);
-    state xs = load_state<state>(x);
-    bool stop = false;
-    using result_t = decltype(on_event(e, sys, xs));
-    if constexpr (std::is_same_v<result_t, event_action>) {
-      stop = on_event(e, sys, xs) == event_action::stop;
-    } else {
-      on_event(e, sys, xs);
-    }
-    store_state(xs, x);
-    return stop;
-  }
-};
-
-/// No handler: events are located, recorded and reported; terminal ones stop the run.
-struct no_event_handler {
-  template <class S, class X>
-  void operator()(const event_record&, S&, X&) const {}
-};
-
-/// The driver's view of one system, for the duration of one run (not copyable: the view
-/// points into it).
-template <class Sys>
-class simulated {
- public:
-  explicit simulated(Sys& sys) : names_(Sys::state_names()) {
-    using calls = model_calls<Sys>;
-    model_.sys = &sys;
-    model_.n_states = Sys::n_states;
-    model_.state_names = &names_;
-    model_.rhs = &calls::rhs;
-    model_.values = &calls::values;
-    if constexpr (Sys::has_update_hooks) model_.update = &calls::update;
-    model_.set_segment_end = &calls::set_segment_end;
-    model_.log = &sys.warnings();
-  }
-  simulated(const simulated&) = delete;
-  simulated& operator=(const simulated&) = delete;
-  [[nodiscard]] const simulated_model& model() const { return model_; }
-
-  template <class Handler>
-  static event_callback callback(Handler& on_event) {
-    using H = std::remove_reference_t<Handler>;
-    if constexpr (std::is_same_v<std::remove_cv_t<H>, no_event_handler>) {
-      return {};
-    } else {
-      return {const_cast<void*>(static_cast<const void*>(std::addressof(on_event))),
-              &model_calls<Sys>::template handle<H>};
-    }
-  }
-
- private:
-  std::vector<std::string> names_;
-  simulated_model model_{};
-};
 
 /// The right-hand side as the integrators see it: counts calls and stops on non-finite values.
+template <class System>
 struct checked_rhs {
-  const simulated_model* model;
+  const System* sys;
   std::size_t* count;
-  void call(const double* x, double* dxdt, double t) const {
-    model->rhs(model->sys, x, dxdt, t);
+  void operator()(const typename System::state_type& x, typename System::state_type& dxdt,
+                  double t) const {
+    (*sys)(x, dxdt, t);
     ++*count;
-    for (std::size_t k = 0; k < model->n_states; ++k)
-      if (!std::isfinite(dxdt[k])) not_finite(x, dxdt, k, t);
-  }
-  void operator()(const driver_state& x, driver_state& dxdt, double t) const {
-    if (dxdt.size() != x.size()) dxdt.resize(x.size());
-    call(x.data(), dxdt.data(), t);
-  }
-  [[noreturn]] void not_finite(const double* x, const double* dxdt, std::size_t k, double t) const {
-    const bool bad_state = !std::isfinite(x[k]);
-    throw simulation_error("easy::simulate: the derivative of state '" + (*model->state_names)[k] +
-                           "' is " + format_number(dxdt[k]) + " at t = " + format_number(t) + " s" +
-                           (bad_state ? " (the state itself is not finite)" : ""));
+    for (std::size_t k = 0; k < System::n_states; ++k) {
+      if (!std::isfinite(dxdt[static_cast<Eigen::Index>(k)])) {
+        const bool bad_state = !std::isfinite(x[static_cast<Eigen::Index>(k)]);
+        throw simulation_error("easy::simulate: the derivative of state '" +
+                               System::state_names()[k] + "' is " +
+                               format_number(dxdt[static_cast<Eigen::Index>(k)]) + " at t = " +
+                               format_number(t) + " s" +
+                               (bad_state ? " (the state itself is not finite)" : ""));
+      }
+    }
   }
 };
 
-inline void check_state(const simulated_model& m, const double* x, double t) {
-  for (std::size_t k = 0; k < m.n_states; ++k)
-    if (!std::isfinite(x[k]))
-      throw simulation_error("easy::simulate: state '" + (*m.state_names)[k] + "' became " +
-                             format_number(x[k]) + " at t = " + format_number(t) + " s");
+template <class System>
+void check_state(const typename System::state_type& x, double t) {
+  for (std::size_t k = 0; k < System::n_states; ++k)
+    if (!std::isfinite(x[static_cast<Eigen::Index>(k)]))
+      throw simulation_error("easy::simulate: state '" + System::state_names()[k] +
+                             "' became " + format_number(x[static_cast<Eigen::Index>(k)]) +
+                             " at t = " + format_number(t) + " s");
 }
 
 /// True if an event function went from ga to gb across zero in the declared direction.
@@ -356,25 +225,23 @@ inline bool crossed(crossing dir, double ga, double gb) {
 //
 // An adaptor has: restart(x, t, new_segment); step(b, t_hint): one accepted step ending at or
 // before the segment end b (t_hint: the next print time, used by rk4 only); t_prev(), t_now(),
-// x_now(); interpolate(t, x) for t in [t_prev, t_now] (x holds n_states values); rejected(),
-// jacobians(); and `locates_events` (false here: the driver finds the roots on the dense
-// output). States are driver_state vectors.
+// x_now(); interpolate(t, x) for t in [t_prev, t_now]; rejected(), jacobians(); and
+// `locates_events` (false here: the driver finds the roots on the dense output).
 
 /// rk4 with cubic Hermite interpolation between step ends (for event location; prints are
 /// landed on exactly, as EASY does).
+template <class Sys>
 class rk4_adaptor {
  public:
-  using state = driver_state;
+  using state = typename Sys::state_type;
   static constexpr bool locates_events = false;
-  rk4_adaptor(checked_rhs rhs, const simulation_options& o, std::size_t n)
-      : rhs_(rhs), dt_(o.dt), snap_(1e-12 * std::max(1.0, std::abs(o.t1))), x_(n), x_prev_(n),
-        f0_(n), f1_(n) {}
+  rk4_adaptor(checked_rhs<Sys> rhs, const simulation_options& o) : rhs_(rhs), dt_(o.dt), snap_(snap_tol(o)) {}
+  static double snap_tol(const simulation_options& o) { return 1e-12 * std::max(1.0, std::abs(o.t1)); }
   void restart(const state& x, double t, bool) {
     x_ = x;
     x_prev_ = x;
     t_ = t;
     t_prev_ = t;
-    have_slopes_ = false;
   }
   void step(double b, double t_hint) {
     double target = std::min(t_ + dt_, b);
@@ -397,10 +264,9 @@ class rk4_adaptor {
       have_slopes_ = true;
     }
     const double h = t_ - t_prev_, s = (t - t_prev_) / h;
-    const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s) * h;
-    const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1) * h;
-    for (std::size_t k = 0; k < x_.size(); ++k)
-      x[k] = h00 * x_prev_[k] + h10 * f0_[k] + h01 * x_[k] + h11 * f1_[k];
+    const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
+    const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+    x = h00 * x_prev_ + (h10 * h) * f0_ + h01 * x_ + (h11 * h) * f1_;
   }
   [[nodiscard]] double t_prev() const { return t_prev_; }
   [[nodiscard]] double t_now() const { return t_; }
@@ -409,20 +275,21 @@ class rk4_adaptor {
   [[nodiscard]] std::size_t jacobians() const { return 0; }
 
  private:
-  checked_rhs rhs_;
+  checked_rhs<Sys> rhs_;
   double dt_, snap_;
   rk4_stepper<state> stepper_{};
-  state x_, x_prev_, f0_, f1_;
+  state x_{}, x_prev_{}, f0_{}, f1_{};
   double t_ = 0, t_prev_ = 0;
   bool have_slopes_ = false;
 };
 
 /// odeint's dense-output dopri5 (4th-order continuous extension).
+template <class Sys>
 class dopri5_adaptor {
  public:
-  using state = driver_state;
+  using state = typename Sys::state_type;
   static constexpr bool locates_events = false;
-  dopri5_adaptor(checked_rhs rhs, const simulation_options& o)
+  dopri5_adaptor(checked_rhs<Sys> rhs, const simulation_options& o)
       : rhs_(rhs), dense_(make_dense_dopri5<state>(o.atol, o.rtol, o.max_dt)), dt_(o.dt),
         snap_(1e-12 * std::max(1.0, std::abs(o.t1))) {}
   void restart(const state& x, double t, bool new_segment) {
@@ -450,7 +317,7 @@ class dopri5_adaptor {
   [[nodiscard]] std::size_t jacobians() const { return 0; }
 
  private:
-  checked_rhs rhs_;
+  checked_rhs<Sys> rhs_;
   dense_dopri5<state> dense_;
   double dt_, snap_, t_now_ = 0;
   bool started_ = false;
@@ -463,17 +330,16 @@ template <class Sys>
 struct rosenbrock_problem {
   using state = typename Sys::state_type;
   using evaluator = jacobian_evaluator<typename Sys::model_type>;
-  checked_rhs rhs_fn;
+  checked_rhs<Sys> rhs_fn;
   std::size_t* jacobians;
   evaluator* exact = nullptr;  // null: finite differences
   double t_limit = std::numeric_limits<double>::infinity();
-  void rhs(const state& x, state& dxdt, double t) const { rhs_fn.call(x.data(), dxdt.data(), t); }
+  void rhs(const state& x, state& dxdt, double t) const { rhs_fn(x, dxdt, t); }
   template <class Mat>
   void jacobian(const state& x, double t, const state& fx, Mat& dfdx, state& dfdt) const {
     ++*jacobians;
     if (exact == nullptr) {
-      finite_difference_jacobian([this](const state& a, state& da, double ta) { rhs(a, da, ta); },
-                                 x, t, t_limit, fx, dfdx, dfdt);
+      finite_difference_jacobian(rhs_fn, x, t, t_limit, fx, dfdx, dfdt);
       return;
     }
     exact->set_segment_end(t_limit);
@@ -487,25 +353,20 @@ struct rosenbrock_problem {
     const double delta = std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(std::abs(t), 1e-5);
     const double tp = t + delta <= t_limit ? t + delta : t - delta;
     state fp;
-    rhs(x, fp, tp);
+    rhs_fn(x, fp, tp);
     dfdt = (fp - fx) / (tp - t);
   }
 };
 
-/// rosenbrock4 on the model's fixed-size state (compiled per model, and only for
-/// simulate<with_stiff>).
 template <class Sys>
 class rosenbrock_adaptor {
  public:
-  using state = driver_state;
-  using fixed_state = typename Sys::state_type;
+  using state = typename Sys::state_type;
   static constexpr bool locates_events = false;
-  rosenbrock_adaptor(checked_rhs rhs, const Sys& sys, const simulation_options& o)
-      : sys_(&sys), problem_{rhs, &jacobians_},
-        stepper_({.atol = o.atol, .rtol = o.rtol, .max_dt = o.max_dt}), dt_(o.dt),
-        x_now_(Sys::n_states) {
+  rosenbrock_adaptor(checked_rhs<Sys> rhs, const simulation_options& o)
+      : problem_{rhs, &jacobians_}, stepper_({.atol = o.atol, .rtol = o.rtol, .max_dt = o.max_dt}), dt_(o.dt) {
     if (o.jacobian == jacobian_method::automatic) {
-      exact_ = std::make_unique<typename rosenbrock_problem<Sys>::evaluator>(sys);
+      exact_ = std::make_unique<typename rosenbrock_problem<Sys>::evaluator>(*rhs.sys);
       problem_.exact = exact_.get();
     }
   }
@@ -513,64 +374,71 @@ class rosenbrock_adaptor {
     // After an event or a discrete update the system may have changed (parameters, inputs,
     // discrete states): the exact Jacobian's copy of it is refreshed (this allocates, once per
     // restart, never per step).
-    if (exact_ && started_) exact_->sync(*sys_);
-    stepper_.initialize(load_state<fixed_state>(x.data()), t, started_ ? stepper_.current_time_step() : dt_);
-    x_now_ = x;
+    if (exact_ && started_) exact_->sync(*problem_.rhs_fn.sys);
+    stepper_.initialize(x, t, started_ ? stepper_.current_time_step() : dt_);
     started_ = true;
   }
   void step(double b, double) {
     problem_.t_limit = b;
     stepper_.do_step(problem_, b);
-    store_state(stepper_.current_state(), x_now_.data());
   }
   void interpolate(double t, state& x) {
     if (t >= stepper_.current_time()) {
-      x = x_now_;
+      x = stepper_.current_state();
       return;
     }
-    fixed_state xs;
-    stepper_.calc_state(std::max(t, stepper_.previous_time()), xs);
-    store_state(xs, x.data());
+    stepper_.calc_state(std::max(t, stepper_.previous_time()), x);
   }
   [[nodiscard]] double t_prev() const { return stepper_.previous_time(); }
   [[nodiscard]] double t_now() const { return stepper_.current_time(); }
-  [[nodiscard]] const state& x_now() const { return x_now_; }
+  [[nodiscard]] const state& x_now() const { return stepper_.current_state(); }
   [[nodiscard]] std::size_t rejected() const { return stepper_.rejected_steps(); }
   [[nodiscard]] std::size_t jacobians() const { return jacobians_; }
 
  private:
-  const Sys* sys_;
   std::size_t jacobians_ = 0;
   std::unique_ptr<typename rosenbrock_problem<Sys>::evaluator> exact_;
   rosenbrock_problem<Sys> problem_;
   rosenbrock4<static_cast<int>(Sys::n_states)> stepper_;
   double dt_;
-  state x_now_;
   bool started_ = false;
 };
 
+/// No handler: events are located, recorded and reported; terminal ones stop the run.
+struct no_event_handler {
+  template <class S, class X>
+  void operator()(const event_record&, S&, X&) const {}
+};
+
 /// One simulation run: the recording, the print times, the events, and the loop that drives
-/// an integrator adaptor through segments, steps and events. Model-independent.
+/// an integrator adaptor through segments, steps and events.
+template <class Sys>
 class simulation_run {
  public:
-  using state = driver_state;
+  using state = typename Sys::state_type;
 
-  /// `record` and `events`: the resolved signals to record and the events' signals (in the
-  /// order of o.events); `time_events`: the model's switch times. x0 holds n_states values.
-  simulation_run(const simulated_model& m, const double* x0, const simulation_options& o,
-                 std::vector<signal_ref> record, std::vector<signal_ref> events,
-                 const std::vector<double>& time_events)
-      : m_(m), o_(o), refs_(std::move(record)), event_refs_(std::move(events)) {
+  simulation_run(Sys& sys, const state& x0, const simulation_options& o) : sys_(sys), o_(o) {
+    check_options(o);
+    check_state<Sys>(x0, o.t0);
+    if (o.record.empty()) {
+      for (const auto& n : Sys::state_names()) refs_.push_back(Sys::signal(n));
+      for (const auto& n : Sys::output_names()) refs_.push_back(Sys::signal(n));
+    } else {
+      for (const auto& n : o.record) refs_.push_back(Sys::signal(n));
+    }
     std::vector<std::string> names, units;
     for (const auto& r : refs_) {
       names.push_back(r.name);
       units.push_back(r.unit);
     }
     res_.history = time_history(names, units);
-    res_.final_state.assign(x0, x0 + m.n_states);
+    res_.final_state = x0;
     res_.final_time = o.t0;
     row_.resize(refs_.size());
-    for (const auto& r : event_refs_) states_only_ = states_only_ && r.kind == signal_kind::state;
+    for (const auto& e : o.events) {
+      event_refs_.push_back(Sys::signal(e.signal));
+      states_only_ = states_only_ && event_refs_.back().kind == signal_kind::state;
+    }
     g_prev_.resize(o.events.size());
     g_now_.resize(o.events.size());
     g_try_.resize(o.events.size());
@@ -578,7 +446,7 @@ class simulation_run {
     fresh_.assign(o.events.size(), false);
     rising_.assign(o.events.size(), false);
 
-    for (double te : time_events)
+    for (double te : sys.time_events())
       if (te > o.t0 && te < o.t1) stops_.push_back(te);
     stops_.push_back(o.t1);
     const double span = o.t1 - o.t0;
@@ -588,45 +456,43 @@ class simulation_run {
     // Prints k = 1 .. last_print follow t0; the last one is at t1.
     last_print_ = n_prints + (o.t0 + static_cast<double>(n_prints) * interval_ < o.t1 - snap_tol_ ? 1 : 0);
     res_.history.reserve(last_print_ + 2 * stops_.size() + 2);
-    x_.assign(x0, x0 + m.n_states);
-    x_event_ = x_print_ = x_try_ = x_;
+    x_ = x0;
     t_ = o.t0;
   }
 
-  [[nodiscard]] checked_rhs rhs() { return {&m_, &res_.rhs_evaluations}; }
-  [[nodiscard]] std::size_t n_states() const { return m_.n_states; }
+  [[nodiscard]] checked_rhs<Sys> rhs() { return {&sys_, &res_.rhs_evaluations}; }
   [[nodiscard]] const simulation_options& options() const { return o_; }
   [[nodiscard]] std::size_t n_events() const { return o_.events.size(); }
   [[nodiscard]] crossing direction(std::size_t k) const { return o_.events[k].direction; }
 
   /// The event functions at (x, t): signal minus level.
-  void event_values(const double* x, double t, double* g) const {
+  void event_values(const state& x, double t, double* g) const {
     if (states_only_) {
       for (std::size_t k = 0; k < event_refs_.size(); ++k)
-        g[k] = x[event_refs_[k].index] - o_.events[k].level;
+        g[k] = x[static_cast<Eigen::Index>(event_refs_[k].index)] - o_.events[k].level;
       return;
     }
-    m_.values(m_.sys, x, t, event_refs_.data(), event_refs_.size(), g);
-    for (std::size_t k = 0; k < event_refs_.size(); ++k) g[k] -= o_.events[k].level;
+    const auto snap = sys_.evaluate(x, t);
+    for (std::size_t k = 0; k < event_refs_.size(); ++k) g[k] = snap[event_refs_[k]] - o_.events[k].level;
   }
 
   /// Drives the adaptor from t0 to t1 (or a terminal event).
-  template <class Stepper>
-  void run(Stepper& st, const event_callback& on_event) {
+  template <class Stepper, class Handler>
+  void run(Stepper& st, Handler& on_event) {
     const bool have_events = !o_.events.empty();
-    m_.set_segment_end(m_.sys, stops_.front());
+    sys_.set_segment_end(stops_.front());
     record(x_, t_);
     for (std::size_t s = 0; s < stops_.size(); ++s) {
       const double b = stops_[s];
-      m_.set_segment_end(m_.sys, b);
+      sys_.set_segment_end(b);
       st.restart(x_, t_, true);
       ++res_.restarts;
-      if (have_events) event_values(x_.data(), t_, g_prev_.data());
+      if (have_events) event_values(x_, t_, g_prev_.data());
       while (t_ < b) {
         st.step(b, next_print_ <= last_print_ ? print_time(next_print_) : std::numeric_limits<double>::infinity());
         ++res_.steps;
         const double t1 = st.t_now();
-        check_state(m_, st.x_now().data(), t1);
+        check_state<Sys>(st.x_now(), t1);
         if (res_.steps > o_.max_steps)
           throw simulation_error("easy::simulate: more than " + std::to_string(o_.max_steps) +
                                  " steps; stopped at t = " + format_number(t1) + " s");
@@ -642,7 +508,7 @@ class simulation_run {
               for (std::size_t k = 0; k < n_events(); ++k) candidate_[k] = st.root_direction(k) != 0 ? t1 : t_event + 1;
             }
           } else {
-            event_values(st.x_now().data(), t1, g_now_.data());
+            event_values(st.x_now(), t1, g_now_.data());
             bool probed = false;
             for (std::size_t k = 0; k < n_events(); ++k) {
               candidate_[k] = std::numeric_limits<double>::infinity();
@@ -654,7 +520,7 @@ class simulation_run {
                 ta = std::min(t_ + std::max(1e-3 * (t1 - t_), 10 * o_.event_tol), 0.5 * (t_ + t1));
                 if (!probed) {
                   st.interpolate(ta, x_try_);
-                  event_values(x_try_.data(), ta, g_try_.data());
+                  event_values(x_try_, ta, g_try_.data());
                   probed = true;
                 }
                 ga = g_try_[k];
@@ -685,7 +551,7 @@ class simulation_run {
         if (!event) {
           x_ = st.x_now();
           t_ = t1;
-          if (m_.update != nullptr) changed = m_.update(m_.sys, x_.data(), t_);
+          if constexpr (Sys::has_update_hooks) changed = sys_.update(x_, t_);
         }
         while (next_print_ <= last_print_ && print_time(next_print_) <= t_end + snap_tol_) {
           const double tp = std::min(print_time(next_print_), t_end);
@@ -706,7 +572,7 @@ class simulation_run {
         if (changed) {
           st.restart(x_, t_, false);
           ++res_.restarts;
-          if (have_events) event_values(x_.data(), t_, g_prev_.data());
+          if (have_events) event_values(x_, t_, g_prev_.data());
         } else if (have_events && !Stepper::locates_events) {
           std::swap(g_prev_, g_now_);
         }
@@ -715,22 +581,21 @@ class simulation_run {
       if (s + 1 < stops_.size()) {
         // The time event at b: the left value (unless a print time recorded it) and the right.
         if (res_.history.time().back() != b) record(x_, b);
-        m_.set_segment_end(m_.sys, stops_[s + 1]);
-        if (m_.update != nullptr) m_.update(m_.sys, x_.data(), b);
+        sys_.set_segment_end(stops_[s + 1]);
+        if constexpr (Sys::has_update_hooks) sys_.update(x_, b);
         record(x_, b);
         res_.events.push_back({"time event", event_kind::time, 0, b, crossing::either});
       }
     }
   }
 
-  template <class Stepper>
-  simulation_result<state> finish(const Stepper& st) {
-    m_.set_segment_end(m_.sys, std::numeric_limits<double>::infinity());
+  simulation_result<state> finish(const auto& st) {
+    sys_.set_segment_end(std::numeric_limits<double>::infinity());
     res_.final_state = x_;
     res_.final_time = t_;
     res_.rejected_steps = st.rejected();
     res_.jacobian_evaluations = st.jacobians();
-    if (m_.log != nullptr) m_.log->flush();
+    sys_.warnings().flush();
     return std::move(res_);
   }
 
@@ -740,7 +605,8 @@ class simulation_run {
   }
 
   void record(const state& x, double t) {
-    m_.values(m_.sys, x.data(), t, refs_.data(), refs_.size(), row_.data());
+    const auto snap = sys_.evaluate(x, t);
+    for (std::size_t c = 0; c < refs_.size(); ++c) row_[c] = snap[refs_[c]];
     res_.history.append(t, row_);
   }
 
@@ -756,7 +622,7 @@ class simulation_run {
       double tm = hi - ghi * (hi - lo) / (ghi - glo);
       if (it >= 60 || !(tm > lo && tm < hi)) tm = 0.5 * (lo + hi);
       st.interpolate(tm, x_try_);
-      event_values(x_try_.data(), tm, g_try_.data());
+      event_values(x_try_, tm, g_try_.data());
       const double gm = g_try_[k];
       const bool past = gm == 0 || (gm < 0) != before_negative;
       if (past) {
@@ -777,8 +643,8 @@ class simulation_run {
 
   /// The state events at t_event: before row, handler, discrete updates, after row, restart.
   /// Returns true when the run stops.
-  template <class Stepper>
-  bool fire_state_events(Stepper& st, const event_callback& on_event, double t_event) {
+  template <class Stepper, class Handler>
+  bool fire_state_events(Stepper& st, Handler& on_event, double t_event) {
     x_ = x_event_;
     t_ = t_event;
     if (res_.history.time().back() != t_) record(x_, t_);
@@ -794,14 +660,18 @@ class simulation_run {
         dir = rising_[k] ? crossing::rising : crossing::falling;
       }
       res_.events.push_back({e.name.empty() ? e.signal : e.name, event_kind::state, k, t_, dir});
-      if (on_event.call != nullptr) {
+      using result_t = decltype(on_event(res_.events.back(), sys_, x_));
+      if constexpr (std::is_same_v<result_t, event_action>) {
         const event_record rec = res_.events.back();
-        stop = on_event.call(on_event.handler, m_.sys, rec, x_.data()) || stop;
+        stop = (on_event(rec, sys_, x_) == event_action::stop) || stop;
+      } else {
+        const event_record rec = res_.events.back();
+        on_event(rec, sys_, x_);
       }
       stop = stop || e.terminal;
     }
-    check_state(m_, x_.data(), t_);
-    if (m_.update != nullptr) m_.update(m_.sys, x_.data(), t_);
+    check_state<Sys>(x_, t_);
+    if constexpr (Sys::has_update_hooks) sys_.update(x_, t_);
     record(x_, t_);
     if (stop) {
       res_.stopped_by_event = true;
@@ -816,11 +686,11 @@ class simulation_run {
                              format_number(t_) + " s; the last was '" + res_.events.back().name + "'");
     st.restart(x_, t_, false);
     ++res_.restarts;
-    event_values(x_.data(), t_, g_prev_.data());
+    event_values(x_, t_, g_prev_.data());
     return false;
   }
 
-  const simulated_model& m_;
+  Sys& sys_;
   const simulation_options& o_;
   simulation_result<state> res_{};
   std::vector<signal_ref> refs_, event_refs_;
@@ -831,47 +701,11 @@ class simulation_run {
   bool states_only_ = true;
   double interval_ = 0, snap_tol_ = 0;
   std::size_t last_print_ = 0, next_print_ = 1;
-  state x_, x_event_, x_print_, x_try_;
+  state x_{}, x_event_{}, x_print_{}, x_try_{};
   double t_ = 0;
   double last_event_time_ = -std::numeric_limits<double>::infinity();
   std::size_t streak_ = 0;
 };
-
-/// Checks the options and the initial state, resolves the recorded and event signals, and
-/// sets up the run (in this order: the first error found is the one reported).
-template <class Sys>
-simulation_run start_run(const simulated<Sys>& view, const Sys& sys,
-                         const typename Sys::state_type& x0, const simulation_options& o) {
-  check_options(o);
-  check_state(view.model(), x0.data(), o.t0);
-  std::vector<signal_ref> record, events;
-  if (o.record.empty()) {
-    for (const auto& n : Sys::state_names()) record.push_back(Sys::signal(n));
-    for (const auto& n : Sys::output_names()) record.push_back(Sys::signal(n));
-  } else {
-    for (const auto& n : o.record) record.push_back(Sys::signal(n));
-  }
-  for (const auto& e : o.events) events.push_back(Sys::signal(e.signal));
-  return simulation_run(view.model(), x0.data(), o, std::move(record), std::move(events),
-                        sys.time_events());
-}
-
-/// The driver's result on the model's fixed-size state.
-template <class State>
-simulation_result<State> typed_result(simulation_result<driver_state>&& r) {
-  simulation_result<State> out;
-  out.history = std::move(r.history);
-  out.final_state = load_state<State>(r.final_state.data());
-  out.final_time = r.final_time;
-  out.steps = r.steps;
-  out.rhs_evaluations = r.rhs_evaluations;
-  out.restarts = r.restarts;
-  out.rejected_steps = r.rejected_steps;
-  out.jacobian_evaluations = r.jacobian_evaluations;
-  out.events = std::move(r.events);
-  out.stopped_by_event = r.stopped_by_event;
-  return out;
-}
 
 }  // namespace detail
 
@@ -882,31 +716,22 @@ simulation_result<typename system<Model, double>::state_type> simulate(
     system<Model, double>& sys, const typename system<Model, double>::state_type& x0,
     const simulation_options& o, Handler&& on_event) {
   using sys_t = system<Model, double>;
-  using state_t = typename sys_t::state_type;
   if (o.method == integrator::rosenbrock4 && Compiled != compiled_integrators::with_stiff)
     throw simulation_error(
         "easy::simulate: integrator::rosenbrock4 is not compiled into this call; call "
         "easy::simulate<easy::with_stiff>(...) (it compiles the model on a dual number for the "
         "exact Jacobian)");
-  const detail::simulated<sys_t> view(sys);
-  detail::simulation_run run = detail::start_run(view, sys, x0, o);
-  const detail::event_callback callback = detail::simulated<sys_t>::callback(on_event);
-  if (o.method == integrator::rk4) {
-    detail::rk4_adaptor st(run.rhs(), o, sys_t::n_states);
-    run.run(st, callback);
-    return detail::typed_result<state_t>(run.finish(st));
-  }
+  detail::simulation_run<sys_t> run(sys, x0, o);
+  auto go = [&](auto&& stepper) {
+    run.run(stepper, on_event);
+    return run.finish(stepper);
+  };
+  if (o.method == integrator::rk4) return go(detail::rk4_adaptor<sys_t>(run.rhs(), o));
   if constexpr (Compiled == compiled_integrators::with_stiff && sys_t::n_states > 0) {
-    if (o.method == integrator::rosenbrock4) {
-      detail::rosenbrock_adaptor<sys_t> st(run.rhs(), sys, o);
-      run.run(st, callback);
-      return detail::typed_result<state_t>(run.finish(st));
-    }
+    if (o.method == integrator::rosenbrock4) return go(detail::rosenbrock_adaptor<sys_t>(run.rhs(), o));
   }
   // dopri5; and rosenbrock4 on a model with no states (nothing is stiff).
-  detail::dopri5_adaptor st(run.rhs(), o);
-  run.run(st, callback);
-  return detail::typed_result<state_t>(run.finish(st));
+  return go(detail::dopri5_adaptor<sys_t>(run.rhs(), o));
 }
 
 /// Simulates from the state x0; state events are located, recorded and reported.
