@@ -144,9 +144,7 @@ class system {
 
   // ---- the right-hand side ------------------------------------------------------------------
 
-  /// odeint's system concept: dxdt = f(x, u, t), with u the current external inputs. The
-  /// whole model is inlined here (the hot path of an integrator driven directly); the other
-  /// entry points share one out-of-line copy (evaluate_shared).
+  /// odeint's system concept: dxdt = f(x, u, t), with u the current external inputs.
   void operator()(const state_type& x, state_type& dxdt, double t) const {
     output_type y;
     if constexpr (needs_cleared_outputs) y.setZero();
@@ -159,14 +157,14 @@ class system {
   void rhs(const X& x, const U& u, DX& dxdt, double t) const {
     output_type y;
     if constexpr (needs_cleared_outputs) y.setZero();
-    evaluate_shared(x.data(), u.data(), dxdt.data(), y.data(), t);
+    evaluate_raw(x.data(), u.data(), dxdt.data(), y.data(), t);
   }
 
   /// Outputs and derivatives together.
   template <class X, class U, class DX, class Y>
   void evaluate(const X& x, const U& u, DX& dxdt, Y& y, double t) const {
     if constexpr (needs_cleared_outputs) y.setZero();
-    evaluate_shared(x.data(), u.data(), dxdt.data(), y.data(), t);
+    evaluate_raw(x.data(), u.data(), dxdt.data(), y.data(), t);
   }
 
   /// The core evaluation on raw arrays. y must hold n_outputs values.
@@ -187,22 +185,6 @@ class system {
     }
   }
 
-  /// evaluate_raw as one out-of-line function, for the callers that reach the model from
-  /// several places (the simulation driver's right-hand side, snapshots, discrete updates):
-  /// the model is compiled once for all of them instead of once per call site. The arrays
-  /// must not overlap, as for evaluate_raw.
-  EASY_NOINLINE void evaluate_shared(const T* x, const T* u, T* dx, T* y, double t) const {
-    evaluate_raw(x, u, dx, y, t);
-  }
-
-  /// The right-hand side on raw arrays of n_states values (x and dxdt distinct), through
-  /// evaluate_shared, with the current external inputs.
-  void rhs_shared(const T* x, T* dxdt, double t) const {
-    output_type y;
-    if constexpr (needs_cleared_outputs) y.setZero();
-    evaluate_shared(x, u_.data(), dxdt, y.data(), t);
-  }
-
   // ---- discrete updates and time events -----------------------------------------------------
 
   /// Calls every component's update hook at (x, t), after an accepted step. A hook may change
@@ -214,7 +196,7 @@ class system {
       state_type dx;
       output_type y;
       y.setZero();
-      evaluate_shared(x.data(), u_.data(), dx.data(), y.data(), t);
+      evaluate_raw(x.data(), u_.data(), dx.data(), y.data(), t);
       [&]<std::size_t... I>(std::index_sequence<I...>) {
         ((changed = call_update<I>(x.data(), dx.data(), y.data(), t) || changed), ...);
       }(std::make_index_sequence<n_instances>{});
@@ -427,7 +409,7 @@ class system {
     s.u = u_;
     s.t = t;
     s.y.setZero();
-    evaluate_shared(s.x.data(), s.u.data(), s.dxdt.data(), s.y.data(), t);
+    evaluate_raw(s.x.data(), s.u.data(), s.dxdt.data(), s.y.data(), t);
     return s;
   }
 

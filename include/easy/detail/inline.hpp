@@ -9,19 +9,13 @@
 // EASY_RESTRICT marks the state, input, derivative and output arrays of one evaluation as
 // distinct (they always are: the system owns the outputs, the drivers own the rest). Without
 // it every store to a derivative forces the outputs and states read after it to be reloaded.
-//
-// EASY_NOINLINE keeps one out-of-line copy of the whole model (system::evaluate_shared) for
-// the callers that reach it from several places: each inlined call site is a full copy of
-// the model for the optimiser to compile.
 
 #if defined(__GNUC__) || defined(__clang__)
 #define EASY_ALWAYS_INLINE [[gnu::always_inline]] inline
 #define EASY_LAMBDA_ALWAYS_INLINE __attribute__((always_inline))
 #define EASY_RESTRICT __restrict__
-#define EASY_NOINLINE [[gnu::noinline]]
 #else
 #define EASY_ALWAYS_INLINE inline
 #define EASY_LAMBDA_ALWAYS_INLINE
 #define EASY_RESTRICT
-#define EASY_NOINLINE
 #endif
