@@ -60,9 +60,13 @@ inline std::vector<double> log_frequencies(double w0, double w1, std::size_t n) 
 
 namespace detail {
 
+// The functions below that run Eigen's dense solvers are templates with an unused parameter
+// (`template <int = 0>`): a plain inline function would make every file that includes this
+// header compile those solvers, called or not (see modal.hpp).
 /// Reduces A to upper Hessenberg form H = QᵀAQ in place, and applies the same orthogonal
 /// similarity to B (QᵀB) and C (CQ). Householder reflections, Golub & Van Loan §7.4.3.
-inline void hessenberg_reduce(Eigen::MatrixXd& A, Eigen::MatrixXd& B, Eigen::MatrixXd& C) {
+template <int = 0>
+void hessenberg_reduce(Eigen::MatrixXd& A, Eigen::MatrixXd& B, Eigen::MatrixXd& C) {
   const Eigen::Index n = A.rows();
   for (Eigen::Index k = 0; k + 2 < n; ++k) {
     const Eigen::Index len = n - k - 1;
@@ -85,8 +89,9 @@ inline void hessenberg_reduce(Eigen::MatrixXd& A, Eigen::MatrixXd& B, Eigen::Mat
 
 /// Solves (s·I − H)·x = b for upper Hessenberg H: elimination of the subdiagonal with partial
 /// pivoting between adjacent rows, then back substitution. M is workspace (n × n).
-inline void hessenberg_solve(const Eigen::MatrixXd& H, std::complex<double> s,
-                             const Eigen::VectorXd& b, Eigen::MatrixXcd& M, Eigen::VectorXcd& x) {
+template <int = 0>
+void hessenberg_solve(const Eigen::MatrixXd& H, std::complex<double> s,
+                      const Eigen::VectorXd& b, Eigen::MatrixXcd& M, Eigen::VectorXcd& x) {
   const Eigen::Index n = H.rows();
   M = -H.cast<std::complex<double>>();
   M.diagonal().array() += s;
@@ -119,9 +124,10 @@ inline void unwrap_degrees(std::vector<double>& p) {
 }  // namespace detail
 
 /// The frequency response of `m` from `input` to `output` at the frequencies `omega` (rad/s).
-inline frequency_data frequency_response(const linear_model& m, std::string_view input,
-                                         std::string_view output,
-                                         const std::vector<double>& omega) {
+template <int = 0>
+frequency_data frequency_response(const linear_model& m, std::string_view input,
+                                  std::string_view output,
+                                  const std::vector<double>& omega) {
   const auto i = static_cast<Eigen::Index>(m.input_index(input));
   const auto o = static_cast<Eigen::Index>(m.output_index(output));
   for (double w : omega)

@@ -41,8 +41,12 @@ struct linear_response_options {
 
 namespace detail {
 
+// The functions below that run Eigen's dense solvers are templates with an unused parameter
+// (`template <int = 0>`): a plain inline function would make every file that includes this
+// header compile those solvers, called or not (see modal.hpp).
 /// e^M by Padé (6,6) approximation with scaling and squaring (Golub & Van Loan Alg. 11.3.1).
-inline Eigen::MatrixXd expm(const Eigen::MatrixXd& M) {
+template <int = 0>
+Eigen::MatrixXd expm(const Eigen::MatrixXd& M) {
   const Eigen::Index n = M.rows();
   if (n == 0) return M;
   const double norm = M.cwiseAbs().rowwise().sum().maxCoeff();  // ‖M‖∞
@@ -66,8 +70,9 @@ inline Eigen::MatrixXd expm(const Eigen::MatrixXd& M) {
 
 enum class response_kind { step, impulse };
 
-inline time_history linear_response(const linear_model& m, std::string_view input,
-                                    const linear_response_options& o, response_kind kind) {
+template <int = 0>
+time_history linear_response(const linear_model& m, std::string_view input,
+                             const linear_response_options& o, response_kind kind) {
   const auto i = static_cast<Eigen::Index>(m.input_index(input));
   if (!(o.t1 > 0) || !std::isfinite(o.t1))
     throw simulation_error("easy::step_response: the end time t1 must be positive");
@@ -127,14 +132,16 @@ inline time_history linear_response(const linear_model& m, std::string_view inpu
 }  // namespace detail
 
 /// The response Δy(t) to a step of `o.amplitude` in `input` at t = 0.
-inline time_history step_response(const linear_model& m, std::string_view input,
-                                  const linear_response_options& o = {}) {
+template <int = 0>
+time_history step_response(const linear_model& m, std::string_view input,
+                           const linear_response_options& o = {}) {
   return detail::linear_response(m, input, o, detail::response_kind::step);
 }
 
 /// The response Δy(t) to an impulse of area `o.amplitude` in `input` at t = 0.
-inline time_history impulse_response(const linear_model& m, std::string_view input,
-                                     const linear_response_options& o = {}) {
+template <int = 0>
+time_history impulse_response(const linear_model& m, std::string_view input,
+                              const linear_response_options& o = {}) {
   return detail::linear_response(m, input, o, detail::response_kind::impulse);
 }
 

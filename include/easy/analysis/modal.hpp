@@ -62,8 +62,13 @@ struct mode {
   bool participation_from_eigenvectors = false;
 };
 
+// The functions below that run Eigen's dense solvers are templates with an unused parameter
+// (`template <int = 0>`): a plain inline function would make every file that includes this
+// header compile those solvers, called or not (modal.hpp alone: 13.9 s -> 3.2 s to compile on
+// its own with g++ 12, 2026-12-17).
 /// The modes of `m`; see the top of this header.
-inline std::vector<mode> modal_analysis(const linear_model& m) {
+template <int = 0>
+std::vector<mode> modal_analysis(const linear_model& m) {
   const Eigen::Index n = m.A.rows();
   std::vector<mode> out;
   if (n == 0) return out;

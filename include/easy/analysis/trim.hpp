@@ -279,10 +279,14 @@ struct trim_result {
 
 namespace detail {
 
+// The functions below that run Eigen's dense solvers are templates with an unused parameter
+// (`template <int = 0>`): a plain inline function would make every file that includes this
+// header compile those solvers, called or not (see modal.hpp).
 /// Applies the Householder reflection I − β·v·vᵀ (v(0) = 1 implied by the caller's storage)
 /// to the rows `first..` of the columns [c0, c1) of M.
-inline void reflect_rows(Eigen::MatrixXd& M, Eigen::Index first, const Eigen::VectorXd& v,
-                         double beta, Eigen::Index c0, Eigen::Index c1) {
+template <int = 0>
+void reflect_rows(Eigen::MatrixXd& M, Eigen::Index first, const Eigen::VectorXd& v,
+                  double beta, Eigen::Index c0, Eigen::Index c1) {
   for (Eigen::Index j = c0; j < c1; ++j) {
     const double s = beta * v.dot(M.col(j).segment(first, v.size()));
     M.col(j).segment(first, v.size()) -= s * v;
@@ -290,7 +294,8 @@ inline void reflect_rows(Eigen::MatrixXd& M, Eigen::Index first, const Eigen::Ve
 }
 
 /// A Householder vector for x: (I − β·v·vᵀ)·x = (α, 0, ..., 0). Returns false if x = 0.
-inline bool householder(const Eigen::VectorXd& x, Eigen::VectorXd& v, double& beta, double& alpha) {
+template <int = 0>
+bool householder(const Eigen::VectorXd& x, Eigen::VectorXd& v, double& beta, double& alpha) {
   const double norm = x.norm();
   if (norm == 0) return false;
   alpha = x[0] > 0 ? -norm : norm;
@@ -308,7 +313,8 @@ inline bool householder(const Eigen::VectorXd& x, Eigen::VectorXd& v, double& be
 /// from the right, and x = P·Zᵀ·[T⁻¹·(Qᵀb)(0..r); 0]. Written out (plain loops on dense
 /// matrices) rather than using Eigen's CompleteOrthogonalDecomposition, which costs several
 /// seconds of compile time in every translation unit that includes this header.
-inline Eigen::VectorXd min_norm_solve(Eigen::MatrixXd A, Eigen::VectorXd b) {
+template <int = 0>
+Eigen::VectorXd min_norm_solve(Eigen::MatrixXd A, Eigen::VectorXd b) {
   const Eigen::Index m = A.rows(), n = A.cols(), p = std::min(m, n);
   std::vector<Eigen::Index> perm(static_cast<std::size_t>(n));
   for (Eigen::Index j = 0; j < n; ++j) perm[static_cast<std::size_t>(j)] = j;
