@@ -3,9 +3,16 @@
 # included with EASY_TEST_TARGET set (for optional dependencies).
 find_package(GTest REQUIRED)
 
+# The test executables' optimisation flag, after the build type's (empty: the build type's
+# own). tools/run-tests.sh, the README's test command, builds the release tests at -O1: they
+# compile about a third faster than at -O3 and compute the same numbers (see run-tests.sh).
+set(EASY_TEST_OPTIMIZATION "" CACHE STRING
+    "Optimisation flag for the test executables, e.g. -O1 (empty: the build type's)")
+
 # One precompiled header for all tests: GoogleTest, Eigen and the odeint steppers.
 add_library(easy_test_pch STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/pch_anchor.cpp)
 target_link_libraries(easy_test_pch PUBLIC easy_internal GTest::gtest)
+target_compile_options(easy_test_pch PRIVATE ${EASY_TEST_OPTIMIZATION})
 target_precompile_headers(easy_test_pch PRIVATE
   <gtest/gtest.h> <Eigen/Core> <Eigen/Dense>
   <boost/numeric/odeint/stepper/runge_kutta4.hpp>
@@ -25,6 +32,7 @@ foreach(source IN LISTS easy_test_sources)
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE easy_internal GTest::gtest GTest::gtest_main)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_options(${target} PRIVATE ${EASY_TEST_OPTIMIZATION})
   target_precompile_headers(${target} REUSE_FROM easy_test_pch)
   add_test(NAME ${test_name} COMMAND ${target})
   set_tests_properties(${test_name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
