@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <tuple>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -268,7 +269,8 @@ TEST(MonteCarlo, SpecErrorsAreFoundBeforeAnyRun) {
 TEST(MonteCarlo, ProgressReachesItsSinkAndEndsAtTheTotal) {
   std::vector<easy::monte_carlo_progress> seen;
   auto spec = mixed_spec(20, 2);
-  spec.progress = [&](const easy::monte_carlo_progress& p) { seen.push_back(p); };
+  auto record = [&](const easy::monte_carlo_progress& p) { seen.push_back(p); };
+  spec.progress = record;  // a named callable: the sink keeps a reference to it
   spec.progress_interval = 0;
   (void)easy::monte_carlo(prototype(), spec, run_step{});
   ASSERT_EQ(seen.size(), 20u);
@@ -276,6 +278,27 @@ TEST(MonteCarlo, ProgressReachesItsSinkAndEndsAtTheTotal) {
   EXPECT_EQ(seen.back().total, 20u);
   EXPECT_GT(seen.back().failed, 0u);
   for (std::size_t k = 0; k < seen.size(); ++k) EXPECT_EQ(seen[k].done, k + 1);
+}
+
+namespace {
+std::size_t plain_calls = 0;  // only this test's plain-function sink writes it
+void count_plain(const easy::monte_carlo_progress&) { ++plain_calls; }
+}  // namespace
+
+TEST(MonteCarlo, ProgressSinkTakesFunctionsAndIsEmptyByDefaultConstruction) {
+  EXPECT_FALSE(static_cast<bool>(easy::progress_sink{}));
+  EXPECT_FALSE(static_cast<bool>(easy::progress_sink{nullptr}));
+  EXPECT_TRUE(static_cast<bool>(easy::monte_carlo_spec{}.progress));  // the terminal line
+  auto spec = mixed_spec(12, 1);
+  spec.progress = count_plain;
+  spec.progress_interval = 0;
+  (void)easy::monte_carlo(prototype(), spec, run_step{});
+  EXPECT_EQ(plain_calls, 12u);
+  // A temporary lambda with captures does not compile (it would dangle): static_assert in
+  // progress_sink; a captureless one converts to a function pointer.
+  static_assert(std::is_constructible_v<easy::progress_sink, void (*)(const easy::monte_carlo_progress&)>);
+  spec.progress = [](const easy::monte_carlo_progress&) {};
+  (void)easy::monte_carlo(prototype(), spec, run_step{});
 }
 
 #ifdef EASY_TEST_GNUPLOT

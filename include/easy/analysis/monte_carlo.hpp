@@ -57,8 +57,8 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
-#include <functional>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <ostream>
@@ -67,6 +67,7 @@
 #include <string>
 #include <string_view>
 #include <thread>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -126,6 +127,49 @@ inline void terminal_progress(const monte_carlo_progress& p) {
   std::fflush(stderr);
 }
 
+/// Where a campaign reports its progress: nothing (default-constructed, `{}`), a function
+/// pointer (or a lambda without captures), or a named callable that outlives the campaign. It
+/// keeps a pointer to the callable, never a copy, and never allocates (no std::function: the
+/// house rule keeps it out of easy's headers).
+class progress_sink {
+ public:
+  using function = void (*)(const monte_carlo_progress&);
+
+  progress_sink() = default;
+  progress_sink(std::nullptr_t) {}
+  /// A function pointer, or anything that converts to one (a lambda without captures).
+  template <class F>
+    requires std::is_convertible_v<F, function>
+  progress_sink(F&& f) : function_(static_cast<function>(f)) {}  // NOLINT: implicit by design
+  /// A named callable (a lambda with captures, an object with operator()); it must outlive the
+  /// campaign.
+  template <class F>
+    requires(!std::is_convertible_v<F&, function> && std::is_invocable_v<F&, const monte_carlo_progress&>)
+  progress_sink(F& f)  // NOLINT: implicit by design
+      : object_(static_cast<void*>(std::addressof(f))),
+        thunk_([](void* o, const monte_carlo_progress& p) { (*static_cast<F*>(o))(p); }) {}
+  /// A temporary callable with state would dangle: name it first.
+  template <class F>
+    requires(!std::is_convertible_v<F, function> && !std::is_lvalue_reference_v<F> &&
+             std::is_invocable_v<F&, const monte_carlo_progress&>)
+  progress_sink(F&&) {
+    static_assert(sizeof(F) == 0,
+                  "easy::progress_sink keeps a reference to its callable: store the lambda in a named "
+                  "variable that outlives the campaign, then pass that variable");
+  }
+
+  explicit operator bool() const { return function_ != nullptr || thunk_ != nullptr; }
+  void operator()(const monte_carlo_progress& p) const {
+    if (function_) function_(p);
+    else if (thunk_) thunk_(object_, p);
+  }
+
+ private:
+  function function_ = nullptr;
+  void* object_ = nullptr;
+  void (*thunk_)(void*, const monte_carlo_progress&) = nullptr;
+};
+
 struct monte_carlo_spec {
   std::vector<dispersion> dispersions{};
   std::vector<correlation> correlations{};
@@ -134,7 +178,7 @@ struct monte_carlo_spec {
   std::vector<std::string> outputs{};      ///< names of the scalars the run function returns
   std::vector<std::size_t> keep_histories{};  ///< runs whose run.wants_history() is true
   unsigned threads = 0;                    ///< 0: std::thread::hardware_concurrency()
-  std::function<void(const monte_carlo_progress&)> progress = terminal_progress;  ///< empty: none
+  progress_sink progress = terminal_progress;  ///< `{}`: none
   double progress_interval = 0.5;          ///< s between progress reports (and one at the end)
 };
 
@@ -542,7 +586,7 @@ class progress_meter {
 
  private:
   using clock = std::chrono::steady_clock;
-  const std::function<void(const monte_carlo_progress&)>& sink_;
+  progress_sink sink_;
   double interval_;
   clock::time_point start_, last_;
   monte_carlo_progress p_{};
