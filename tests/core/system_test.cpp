@@ -114,6 +114,26 @@ TEST(System, ParameterErrorsNameTheInstance) {
   static_assert(easy::detail::namespace_of<int>().empty());
 }
 
+// Built alone, outside a model, a component's error names the namespace its info states, and no
+// namespace when the info states none: never "easy::" for a user's component.
+TEST(System, ParameterErrorsOfAComponentBuiltAloneNameTheNamespaceItsInfoStates) {
+  auto message = [](auto make) {
+    try {
+      make();
+    } catch (const easy::parameter_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message([] { easy_test::gain<double> g({.k = NAN}); }),
+            "gain: parameter k = nan is invalid: must be a finite number");
+  EXPECT_EQ(message([] { easy::first_order_lag<double> lag({.gain = 1, .tc = 0}); }),
+            "easy::first_order_lag (LA): parameter tc = 0 is invalid: the time constant TC must be nonzero");
+  static constexpr easy::component_info stated{"valve", "VL", "acme::hydraulics"};
+  EXPECT_EQ(message([] { easy::require(stated, false, "area", -1.0, "the area must be positive"); }),
+            "acme::hydraulics::valve (VL): parameter area = -1 is invalid: the area must be positive");
+}
+
 // A generic block's "any" takes the unit of the signal that drives it, through chains of
 // blocks; mixed or unknown units leave "any".
 using unit_chain = easy::model<easy::external<"pitch", "deg">, easy::external<"force", "lb">,

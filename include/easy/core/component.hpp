@@ -1,7 +1,7 @@
 #pragma once
 /// What a component is. A component is a value type templated on its scalar `T` that declares:
 ///
-///   static constexpr easy::component_info info{"first_order_lag", "LA"};
+///   static constexpr easy::component_info info{"first_order_lag", "LA", "easy"};
 ///   static constexpr easy::port_list ports{fin, fo};          // its ports (easy/core/ports.hpp)
 ///   struct params { T gain = 1; T tc = 1; };                  // its Input Parameters
 ///   static constexpr easy::parameter_table<2> parameter_info{{{"gain", "-"}, {"tc", "s"}}};

@@ -133,10 +133,16 @@ class name_error : public std::out_of_range {
   using std::out_of_range::out_of_range;
 };
 
-/// Identity of a component type: its C++ name and the seed's two-to-six-letter code.
+/// Identity of a component type: its C++ name, the seed's two-to-six-letter code and its
+/// namespace. The namespace is what an error names before the component when the component is
+/// built alone, outside a model (a constructor cannot know its own type's namespace): easy's
+/// components say "easy"; a user's component may say its own ("acme::hydraulics") or nothing,
+/// and is then named without one. Inside a model the error always names the namespace the
+/// compiler gives the type.
 struct component_info {
   std::string_view name;     // e.g. "first_order_lag"
   std::string_view seed_id;  // e.g. "LA"; empty for easy's own components
+  std::string_view scope{};  // e.g. "easy"; empty: unstated
   [[nodiscard]] std::string label() const {
     std::string s(name);
     if (!seed_id.empty()) s += " (" + std::string(seed_id) + ")";
@@ -151,7 +157,7 @@ void require(const component_info& who, bool ok, std::string_view parameter, con
              std::string_view rule) {
   if (!ok) {
     throw parameter_error(who.label(), "", std::string(parameter), detail::format_value(value),
-                          std::string(rule));
+                          std::string(rule), std::string(who.scope));
   }
 }
 

@@ -665,13 +665,13 @@ class system {
     }
   }
 
-  /// A parameter_error of instance I's component, named with the component's own namespace (a
-  /// user's component is not "easy::"); an error of a part it holds (a table) keeps its own.
+  /// A parameter_error of instance I's component, named with the namespace the compiler gives
+  /// its type (a user's component is not "easy::", whatever its info says); an error of a part
+  /// it holds (a table) keeps its own.
   template <std::size_t I>
   static parameter_error rescoped(const parameter_error& e, std::string_view instance) {
     using C = component_type<I>;
-    if (e.scope() == "easy" && e.component() == C::info.label())
-      return e.for_instance(instance, detail::namespace_of<C>());
+    if (e.component() == C::info.label()) return e.for_instance(instance, detail::namespace_of<C>());
     return e.for_instance(instance);
   }
 

@@ -32,7 +32,7 @@ namespace easy {
 template <class T = double>
 class aero_coefficient_tables {
  public:
-  static constexpr component_info info{"aero_coefficient_tables", "AC"};
+  static constexpr component_info info{"aero_coefficient_tables", "AC", "easy"};
 
   static constexpr input<"alpha", "deg"> alpha{};
   static constexpr input<"beta", "deg"> beta{};

@@ -46,7 +46,7 @@ enum class aero_dof : int { uvw = 0, uw = 1, w = 2, uv = 3, v = 4 };
 template <class T = double>
 class aero_variables {
  public:
-  static constexpr component_info info{"aero_variables", "VA"};
+  static constexpr component_info info{"aero_variables", "VA", "easy"};
 
   static constexpr input<"u", "ft/s"> u{};
   static constexpr input<"v", "ft/s", defaults_to(0)> v{};

@@ -51,7 +51,7 @@ namespace easy {
 template <class T = double>
 class lateral_aero {
  public:
-  static constexpr component_info info{"lateral_aero", "DL"};
+  static constexpr component_info info{"lateral_aero", "DL", "easy"};
 
   static constexpr input<"qbar", "lb/ft^2"> qbar{};
   static constexpr input<"vt", "ft/s"> vt{};

@@ -61,7 +61,7 @@ enum class derivative_axes : int { stability = 0, body = 1 };
 template <class T = double>
 class longitudinal_aero {
  public:
-  static constexpr component_info info{"longitudinal_aero", "OL"};
+  static constexpr component_info info{"longitudinal_aero", "OL", "easy"};
 
   static constexpr input<"qbar", "lb/ft^2"> qbar{};
   static constexpr input<"vt", "ft/s"> vt{};

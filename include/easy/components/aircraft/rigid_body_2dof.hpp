@@ -29,7 +29,7 @@ namespace easy {
 template <class T = double>
 class rigid_body_2dof {
  public:
-  static constexpr component_info info{"rigid_body_2dof", "TT"};
+  static constexpr component_info info{"rigid_body_2dof", "TT", "easy"};
 
   static constexpr input<"wdot", "ft/s^2"> wdot{};
   static constexpr input<"ty", "ft*lb"> ty{};

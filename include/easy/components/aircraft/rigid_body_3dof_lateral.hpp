@@ -31,7 +31,7 @@ namespace easy {
 template <class T = double>
 class rigid_body_3dof_lateral {
  public:
-  static constexpr component_info info{"rigid_body_3dof_lateral", "TD"};
+  static constexpr component_info info{"rigid_body_3dof_lateral", "TD", "easy"};
 
   static constexpr input<"vdot", "ft/s^2"> vdot{};
   static constexpr input<"tx", "ft*lb"> tx{};

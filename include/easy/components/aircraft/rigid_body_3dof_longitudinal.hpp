@@ -30,7 +30,7 @@ namespace easy {
 template <class T = double>
 class rigid_body_3dof_longitudinal {
  public:
-  static constexpr component_info info{"rigid_body_3dof_longitudinal", "TL"};
+  static constexpr component_info info{"rigid_body_3dof_longitudinal", "TL", "easy"};
 
   static constexpr input<"udot", "ft/s^2"> udot{};
   static constexpr input<"wdot", "ft/s^2"> wdot{};

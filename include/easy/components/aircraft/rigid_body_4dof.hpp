@@ -31,7 +31,7 @@ namespace easy {
 template <class T = double>
 class rigid_body_4dof {
  public:
-  static constexpr component_info info{"rigid_body_4dof", "FD"};
+  static constexpr component_info info{"rigid_body_4dof", "FD", "easy"};
 
   static constexpr input<"udot", "ft/s^2"> udot{};
   static constexpr input<"vdot", "ft/s^2"> vdot{};

@@ -49,7 +49,7 @@ namespace easy {
 template <class T = double>
 class rigid_body_6dof_symmetric {
  public:
-  static constexpr component_info info{"rigid_body_6dof_symmetric", "DS"};
+  static constexpr component_info info{"rigid_body_6dof_symmetric", "DS", "easy"};
 
   static constexpr input<"udot", "ft/s^2"> udot{};
   static constexpr input<"vdot", "ft/s^2"> vdot{};

@@ -112,7 +112,7 @@ struct arresting_engagement {
 template <class T = double>
 class arresting_gear {
  public:
-  static constexpr component_info info{"arresting_gear", "AS"};
+  static constexpr component_info info{"arresting_gear", "AS", "easy"};
 
   static constexpr input<"x", "ft"> x{};
   static constexpr input<"y", "ft"> y{};

@@ -57,8 +57,8 @@
 namespace easy {
 
 namespace detail::kink {
-inline constexpr component_info res_info{"cable_impact_strain", "RES"};
-inline constexpr component_info kink_info{"cable_kink_wave", "KINK"};
+inline constexpr component_info res_info{"cable_impact_strain", "RES", "easy"};
+inline constexpr component_info kink_info{"cable_kink_wave", "KINK", "easy"};
 
 /// f(eps) = (V/c0)^2 and its slope.
 template <class T>

@@ -29,7 +29,7 @@ namespace easy {
 template <class T = double>
 class analytic_function {
  public:
-  static constexpr component_info info{"analytic_function", "AF"};
+  static constexpr component_info info{"analytic_function", "AF", "easy"};
 
   static constexpr output<"fo", "any", no_feedthrough> fo{};
   static constexpr port_list ports{fo};

@@ -21,7 +21,7 @@ namespace easy {
 template <class T = double>
 class dead_band {
  public:
-  static constexpr component_info info{"dead_band", "SB"};
+  static constexpr component_info info{"dead_band", "SB", "easy"};
 
   static constexpr input<"fin", "any"> fin{};
   static constexpr output<"fo", "any"> fo{};

@@ -17,7 +17,7 @@ namespace easy {
 template <class T = double>
 class first_order_lag {
  public:
-  static constexpr component_info info{"first_order_lag", "LA"};
+  static constexpr component_info info{"first_order_lag", "LA", "easy"};
 
   static constexpr input<"fin", "any"> fin{};
   static constexpr state<"fo", "any"> fo{};

@@ -19,7 +19,7 @@ namespace easy {
 template <class T = double>
 class first_order_lag_pole {
  public:
-  static constexpr component_info info{"first_order_lag_pole", "LG"};
+  static constexpr component_info info{"first_order_lag_pole", "LG", "easy"};
 
   static constexpr input<"fin", "any"> fin{};
   static constexpr state<"fo", "any"> fo{};

@@ -32,7 +32,7 @@ namespace easy {
 template <class T = double>
 class flight_ground_controller {
  public:
-  static constexpr component_info info{"flight_ground_controller", "FG"};
+  static constexpr component_info info{"flight_ground_controller", "FG", "easy"};
 
   static constexpr input<"fin", "in"> fin{};
   static constexpr output<"fo", "out", no_feedthrough> fo{};

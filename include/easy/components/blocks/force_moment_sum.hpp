@@ -41,7 +41,7 @@ class force_moment_sum {
   static_assert(N >= 1, "easy::force_moment_sum: N (the number of sets) must be at least 1");
 
  public:
-  static constexpr component_info info{"force_moment_sum", N == 2 ? "S2" : N == 3 ? "S3" : ""};
+  static constexpr component_info info{"force_moment_sum", N == 2 ? "S2" : N == 3 ? "S3" : "", "easy"};
 
   template <std::size_t K>
   static constexpr input<indexed_name<"fx", K>, "lb", defaults_to(0)> fx_in{};

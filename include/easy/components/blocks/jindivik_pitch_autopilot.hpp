@@ -33,7 +33,7 @@ namespace easy {
 template <class T = double>
 class jindivik_pitch_autopilot {
  public:
-  static constexpr component_info info{"jindivik_pitch_autopilot", "AP"};
+  static constexpr component_info info{"jindivik_pitch_autopilot", "AP", "easy"};
 
   static constexpr input<"pit", "deg"> pit{};
   static constexpr input<"pitd", "deg/s"> pitd{};

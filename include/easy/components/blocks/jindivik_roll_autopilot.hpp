@@ -59,7 +59,7 @@ namespace easy {
 template <class T = double>
 class jindivik_roll_autopilot {
  public:
-  static constexpr component_info info{"jindivik_roll_autopilot", "AR"};
+  static constexpr component_info info{"jindivik_roll_autopilot", "AR", "easy"};
 
   static constexpr input<"azi", "deg"> azi{};      // aircraft azimuth, + clockwise
   static constexpr input<"crs", "deg"> crs{};      // demanded course, + clockwise

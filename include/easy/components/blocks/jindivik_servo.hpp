@@ -95,7 +95,7 @@ struct jindivik_servo_law {
 template <class T = double>
 class jindivik_servo {
  public:
-  static constexpr component_info info{"jindivik_servo", ""};
+  static constexpr component_info info{"jindivik_servo", "", "easy"};
 
   static constexpr input<"demand", "deg"> demand{};
   static constexpr output<"deflection", "deg", no_feedthrough> deflection{};

@@ -21,7 +21,7 @@ namespace easy {
 template <class T = double>
 class lead_lag {
  public:
-  static constexpr component_info info{"lead_lag", "LL"};
+  static constexpr component_info info{"lead_lag", "LL", "easy"};
 
   static constexpr input<"fin", "any"> fin{};
   static constexpr output<"fo", "any"> fo{};

@@ -21,7 +21,7 @@ namespace easy {
 template <class T = double>
 class lead_lag_pole_zero {
  public:
-  static constexpr component_info info{"lead_lag_pole_zero", "LE"};
+  static constexpr component_info info{"lead_lag_pole_zero", "LE", "easy"};
 
   static constexpr input<"fin", "any"> fin{};
   static constexpr output<"fo", "any"> fo{};

@@ -39,7 +39,7 @@ namespace easy {
 template <class T = double>
 class limited_integrator {
  public:
-  static constexpr component_info info{"limited_integrator", "IT"};
+  static constexpr component_info info{"limited_integrator", "IT", "easy"};
 
   static constexpr input<"fin", "any"> fin{};
   static constexpr output<"fo", "any*s", no_feedthrough> fo{};

@@ -18,7 +18,7 @@ namespace easy {
 template <class T = double>
 class multiply_add {
  public:
-  static constexpr component_info info{"multiply_add", "MA"};
+  static constexpr component_info info{"multiply_add", "MA", "easy"};
 
   static constexpr input<"fin", "any"> fin{};
   static constexpr output<"fo", "any"> fo{};

@@ -23,7 +23,7 @@ namespace easy {
 template <class T = double>
 class multiply_add_divide {
  public:
-  static constexpr component_info info{"multiply_add_divide", "MB"};
+  static constexpr component_info info{"multiply_add_divide", "MB", "easy"};
 
   static constexpr input<"fna", "any"> fna{};
   static constexpr input<"fnb", "any"> fnb{};

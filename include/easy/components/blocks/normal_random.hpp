@@ -35,7 +35,7 @@ namespace easy {
 template <class T = double>
 class normal_random {
  public:
-  static constexpr component_info info{"normal_random", "RN"};
+  static constexpr component_info info{"normal_random", "RN", "easy"};
 
   static constexpr output<"rn", "any", no_feedthrough> rn{};
   static constexpr port_list ports{rn};

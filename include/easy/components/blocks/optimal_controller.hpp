@@ -41,7 +41,7 @@ class optimal_controller {
   static_assert(P <= N, "easy::optimal_controller: at most N integrators (P <= N)");
 
  public:
-  static constexpr component_info info{"optimal_controller", "OC"};
+  static constexpr component_info info{"optimal_controller", "OC", "easy"};
 
   template <std::size_t K>
   static constexpr input<indexed_name<"x", K>, "any"> x{};

@@ -41,7 +41,7 @@ namespace easy {
 template <class T = double>
 class rate_gyros {
  public:
-  static constexpr component_info info{"rate_gyros", "RG"};
+  static constexpr component_info info{"rate_gyros", "RG", "easy"};
 
   static constexpr input<"p", "deg/s"> p{};
   static constexpr input<"q", "deg/s"> q{};

@@ -26,7 +26,7 @@ namespace easy {
 template <class T = double>
 class saturation {
  public:
-  static constexpr component_info info{"saturation", "SA"};
+  static constexpr component_info info{"saturation", "SA", "easy"};
 
   static constexpr input<"fin", "any"> fin{};
   static constexpr output<"fo", "any"> fo{};

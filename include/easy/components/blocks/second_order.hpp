@@ -26,7 +26,7 @@ namespace easy {
 template <class T = double>
 class second_order {
  public:
-  static constexpr component_info info{"second_order", "TF"};
+  static constexpr component_info info{"second_order", "TF", "easy"};
 
   static constexpr input<"fin", "any"> fin{};
   static constexpr output<"fo", "any", no_feedthrough> fo{};

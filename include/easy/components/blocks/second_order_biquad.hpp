@@ -24,7 +24,7 @@ namespace easy {
 template <class T = double>
 class second_order_biquad {
  public:
-  static constexpr component_info info{"second_order_biquad", "TZ"};
+  static constexpr component_info info{"second_order_biquad", "TZ", "easy"};
 
   static constexpr input<"fin", "any"> fin{};
   static constexpr output<"fo", "any"> fo{};

@@ -30,7 +30,7 @@ namespace easy {
 template <class T = double>
 class tabulated_function {
  public:
-  static constexpr component_info info{"tabulated_function", "FU"};
+  static constexpr component_info info{"tabulated_function", "FU", "easy"};
 
   static constexpr input<"x", "any"> x{};
   static constexpr output<"y", "any"> y{};

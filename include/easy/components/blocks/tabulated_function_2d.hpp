@@ -25,7 +25,7 @@ namespace easy {
 template <class T = double>
 class tabulated_function_2d {
  public:
-  static constexpr component_info info{"tabulated_function_2d", "FV"};
+  static constexpr component_info info{"tabulated_function_2d", "FV", "easy"};
 
   static constexpr input<"x", "any"> x{};
   static constexpr input<"y", "any"> y{};

@@ -39,7 +39,7 @@ class time_tables {
   static_assert(N >= 1, "easy::time_tables: N must be at least 1");
 
  public:
-  static constexpr component_info info{"time_tables", N == 4 ? "TA" : N == 2 ? "TB" : ""};
+  static constexpr component_info info{"time_tables", N == 4 ? "TA" : N == 2 ? "TB" : "", "easy"};
 
   template <std::size_t K>
   static constexpr output<indexed_name<"y", K>, "any", no_feedthrough> y{};

@@ -31,7 +31,8 @@ class timed_switch {
                                                       : N == 2 ? "SX"
                                                       : N == 3 ? "SY"
                                                       : N == 4 ? "SZ"
-                                                               : ""};
+                                                               : "",
+                                       "easy"};
 
   template <std::size_t K>
   static constexpr input<indexed_name<"va", K>, "any"> va{};

@@ -18,7 +18,7 @@ namespace easy {
 template <class T = double>
 class weighted_sum {
  public:
-  static constexpr component_info info{"weighted_sum", "MC"};
+  static constexpr component_info info{"weighted_sum", "MC", "easy"};
 
   static constexpr input<"fin", "any", defaults_to(0)> fin{};
   static constexpr input<"fio", "any", defaults_to(0)> fio{};

@@ -49,7 +49,7 @@ namespace easy {
 template <class T = double>
 class white_noise {
  public:
-  static constexpr component_info info{"white_noise", "RA"};
+  static constexpr component_info info{"white_noise", "RA", "easy"};
 
   static constexpr output<"ra", "any", no_feedthrough> ra{};
   static constexpr port_list ports{ra};

@@ -233,7 +233,7 @@ class trunk_element_table {
   }
 
  private:
-  static inline const component_info info{"trunk_element_table", "IC"};
+  static inline const component_info info{"trunk_element_table", "IC", "easy"};
 
   static constexpr std::size_t degree = 3;  // of every table, on both axes
   // The quantities interpolated at run time, interleaved in packed_: b, A_x, outer edge,
@@ -598,7 +598,7 @@ class trunk_element_tables {
   static constexpr std::size_t max_types = 6;
 
   explicit trunk_element_tables(const std::vector<trunk_element_type>& types) {
-    static const component_info info{"trunk_element_tables", "IC"};
+    static const component_info info{"trunk_element_tables", "IC", "easy"};
     require(info, !types.empty(), "types", "0 element types",
             "the trunk needs at least one element type");
     require(info, types.size() <= max_types, "types",

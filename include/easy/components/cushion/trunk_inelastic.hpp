@@ -106,7 +106,7 @@ inline constexpr std::size_t trunk_monitor_slots = 6;
 template <class T = double>
 class trunk_inelastic {
  public:
-  static constexpr component_info info{"trunk_inelastic", "TK"};
+  static constexpr component_info info{"trunk_inelastic", "TK", "easy"};
 
   static constexpr input<"h", "ft"> h{};
   static constexpr input<"zd", "ft/s"> zd{};

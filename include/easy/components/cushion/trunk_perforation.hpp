@@ -95,7 +95,7 @@ struct perforation_areas {
 
 /// Throws easy::parameter_error unless the band is valid on a membrane of length `length` ft.
 inline void check_perforation(const trunk_perforation& p, double length) {
-  static const component_info info{"trunk_perforation", "PERF"};
+  static const component_info info{"trunk_perforation", "PERF", "easy"};
   auto fail = [&](const char* parameter, double value, const std::string& rule) {
     throw parameter_error(info.label(), p.name, parameter, detail::format_number(value), rule);
   };

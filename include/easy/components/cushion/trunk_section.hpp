@@ -135,7 +135,7 @@ class trunk_shape_error : public fatal_error {
 
 namespace detail::trunk {
 
-inline constexpr component_info section_info{"trunk_section", "IC"};
+inline constexpr component_info section_info{"trunk_section", "IC", "easy"};
 
 /// Throws the parameter_error of a section, attributed to its name.
 [[noreturn]] inline void section_error(const trunk_section& s, std::string parameter, double value,

@@ -117,7 +117,7 @@ inline constexpr double grid_top_ft = 160000.0;
 template <class T = double>
 class ambient_conditions {
  public:
-  static constexpr component_info info{"ambient_conditions", "FL"};
+  static constexpr component_info info{"ambient_conditions", "FL", "easy"};
 
   static constexpr input<"alt", "ft"> alt{};
   static constexpr input<"mach", "-", defaults_to(0.0)> mach{};

@@ -77,7 +77,7 @@ struct terrain_point {
 template <class T = double>
 class terrain_profile {
  public:
-  static constexpr component_info info{"terrain", "TERRA"};
+  static constexpr component_info info{"terrain", "TERRA", "easy"};
 
   explicit terrain_profile(const terrain_params<T>& p = {}) : p_(p) {
     const int k = static_cast<int>(p.kind);
@@ -237,7 +237,7 @@ class terrain_profile {
 template <class T = double>
 class terrain {
  public:
-  static constexpr component_info info{"terrain", "TERRA"};
+  static constexpr component_info info{"terrain", "TERRA", "easy"};
 
   static constexpr input<"x", "ft"> x{};
   static constexpr output<"elev", "ft"> elev{};

@@ -37,7 +37,7 @@ namespace easy {
 template <class T = double>
 class compressor_map {
  public:
-  static constexpr component_info info{"compressor_map", "FR"};
+  static constexpr component_info info{"compressor_map", "FR", "easy"};
 
   static constexpr input<"w1", "lb/min"> w1{};
   static constexpr input<"t1", "degR"> t1{};

@@ -32,7 +32,7 @@ namespace easy {
 template <class T = double>
 class duct {
  public:
-  static constexpr component_info info{"duct", "DU"};
+  static constexpr component_info info{"duct", "DU", "easy"};
 
   static constexpr input<"w1", "lb/min"> w1{};
   static constexpr input<"t1", "degR"> t1{};

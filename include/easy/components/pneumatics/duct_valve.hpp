@@ -30,7 +30,7 @@ namespace easy {
 template <class T = double>
 class duct_valve {
  public:
-  static constexpr component_info info{"duct_valve", "DV"};
+  static constexpr component_info info{"duct_valve", "DV", "easy"};
 
   static constexpr input<"w1", "lb/min"> w1{};
   static constexpr input<"t1", "degR"> t1{};

@@ -41,7 +41,7 @@ namespace easy {
 template <class T = double>
 class ejector {
  public:
-  static constexpr component_info info{"ejector", "EJ"};
+  static constexpr component_info info{"ejector", "EJ", "easy"};
 
   static constexpr input<"w_in", "lb/min"> w_in{};
   static constexpr input<"tp", "degR"> tp{};

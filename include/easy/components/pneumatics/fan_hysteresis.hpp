@@ -39,7 +39,7 @@ namespace easy {
 template <class T = double>
 class fan_hysteresis {
  public:
-  static constexpr component_info info{"fan_hysteresis", "FH"};
+  static constexpr component_info info{"fan_hysteresis", "FH", "easy"};
 
   static constexpr input<"w1", "lb/min"> w1{};
   static constexpr input<"t1", "degR"> t1{};

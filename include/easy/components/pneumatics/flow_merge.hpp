@@ -28,7 +28,7 @@ namespace easy {
 template <class T = double>
 class flow_merge {
  public:
-  static constexpr component_info info{"flow_merge", "MG"};
+  static constexpr component_info info{"flow_merge", "MG", "easy"};
 
   static constexpr input<"w1", "lb/min"> w1{};
   static constexpr input<"t1", "degR"> t1{};

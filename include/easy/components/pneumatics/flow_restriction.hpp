@@ -23,7 +23,7 @@ namespace easy {
 template <class T = double>
 class flow_restriction {
  public:
-  static constexpr component_info info{"flow_restriction", ""};
+  static constexpr component_info info{"flow_restriction", "", "easy"};
 
   static constexpr input<"p1", "psia"> p1{};
   static constexpr input<"t1", "degR"> t1{};

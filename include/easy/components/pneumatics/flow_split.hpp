@@ -30,7 +30,7 @@ namespace easy {
 template <class T = double>
 class flow_split {
  public:
-  static constexpr component_info info{"flow_split", "FS"};
+  static constexpr component_info info{"flow_split", "FS", "easy"};
 
   static constexpr input<"w1", "lb/min"> w1{};
   static constexpr input<"t1", "degR"> t1{};

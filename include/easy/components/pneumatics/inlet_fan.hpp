@@ -42,7 +42,7 @@ namespace easy {
 template <class T = double>
 class inlet_fan {
  public:
-  static constexpr component_info info{"inlet_fan", "FN"};
+  static constexpr component_info info{"inlet_fan", "FN", "easy"};
 
   static constexpr input<"p0", "psia"> p0{};
   static constexpr input<"t0", "degR"> t0{};

@@ -74,7 +74,7 @@ namespace easy {
 template <class T = double>
 class turbofan {
  public:
-  static constexpr component_info info{"turbofan", "FT"};
+  static constexpr component_info info{"turbofan", "FT", "easy"};
 
   static constexpr input<"w1", "lb/min"> w1{};
   static constexpr input<"t1", "degR"> t1{};

@@ -43,7 +43,7 @@ namespace easy {
 template <class T = double>
 class engine_complex {
  public:
-  static constexpr component_info info{"engine_complex", "EC"};
+  static constexpr component_info info{"engine_complex", "EC", "easy"};
 
   static constexpr input<"pla", "deg"> pla{};
   static constexpr input<"mach", "-", defaults_to(0)> mach{};

@@ -36,7 +36,7 @@ namespace easy {
 template <class T = double>
 class engine_simple {
  public:
-  static constexpr component_info info{"engine_simple", "ES"};
+  static constexpr component_info info{"engine_simple", "ES", "easy"};
 
   static constexpr input<"pla", "deg"> pla{};
   static constexpr input<"mach", "-", defaults_to(0)> mach{};

@@ -24,7 +24,7 @@ namespace easy {
 template <class T = double>
 class roll_thruster {
  public:
-  static constexpr component_info info{"roll_thruster", "RT"};
+  static constexpr component_info info{"roll_thruster", "RT", "easy"};
 
   static constexpr input<"angle", "deg", defaults_to(0)> angle{};
   static constexpr input<"signal", "any", defaults_to(0)> signal{};

@@ -25,7 +25,7 @@ namespace easy {
 template <class T = double>
 class yaw_thruster {
  public:
-  static constexpr component_info info{"yaw_thruster", "YC"};
+  static constexpr component_info info{"yaw_thruster", "YC", "easy"};
 
   static constexpr input<"angle", "deg", defaults_to(0)> angle{};
   static constexpr input<"signal", "any", defaults_to(0)> signal{};

@@ -15,7 +15,7 @@ namespace easy {
 template <class T = double>
 class signal_source {
  public:
-  static constexpr component_info info{"signal_source", ""};
+  static constexpr component_info info{"signal_source", "", "easy"};
 
   static constexpr output<"y", "any", no_feedthrough> y{};
   static constexpr port_list ports{y};

@@ -127,7 +127,7 @@ class time_function {
 
  private:
   void check() const {
-    const component_info who{"time_function", ""};
+    const component_info who{"time_function", "", "easy"};
     require_finite(who, "amplitude", a_);
     require_finite(who, "t0", t0_);
     require_finite(who, "initial", y0_);

@@ -23,7 +23,7 @@ namespace easy {
 template <class T = double>
 class body_to_earth {
  public:
-  static constexpr component_info info{"body_to_earth", "TR"};
+  static constexpr component_info info{"body_to_earth", "TR", "easy"};
 
   static constexpr input<"phi", "deg"> phi{};      // roll angle
   static constexpr input<"theta", "deg"> theta{};  // pitch angle

@@ -22,7 +22,7 @@ namespace easy {
 
 /// Names and units of XP.
 struct angular_rate_quantity {
-  static constexpr component_info info{"rate_transform", "XP"};
+  static constexpr component_info info{"rate_transform", "XP", "easy"};
   static constexpr fixed_string unit = "deg/s";
   static constexpr fixed_string in_x = "pa", in_y = "qa", in_z = "ra";
   static constexpr fixed_string out_x = "pb", out_y = "qb", out_z = "rb";

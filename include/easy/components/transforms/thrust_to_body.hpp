@@ -31,7 +31,7 @@ namespace easy {
 template <class T = double>
 class thrust_to_body {
  public:
-  static constexpr component_info info{"thrust_to_body", "TG"};
+  static constexpr component_info info{"thrust_to_body", "TG", "easy"};
 
   static constexpr input<"thrust", "lb"> thrust{};
   static constexpr output<"fx", "lb"> fx{};

@@ -21,7 +21,7 @@ namespace easy {
 
 /// Names and units of XT.
 struct torque_quantity {
-  static constexpr component_info info{"torque_transform", "XT"};
+  static constexpr component_info info{"torque_transform", "XT", "easy"};
   static constexpr fixed_string unit = "ft*lb";
   static constexpr fixed_string in_x = "mxa", in_y = "mya", in_z = "mza";
   static constexpr fixed_string out_x = "mxb", out_y = "myb", out_z = "mzb";

@@ -119,7 +119,7 @@ inline double fig7_sigma(int curve, double h_ft) {
 template <class T = double>
 class dryden_gust {
  public:
-  static constexpr component_info info{"dryden_gust", "GW"};
+  static constexpr component_info info{"dryden_gust", "GW", "easy"};
 
   static constexpr input<"h", "ft"> h{};
   static constexpr input<"vt", "ft/s"> vt{};

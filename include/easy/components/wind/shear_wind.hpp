@@ -52,7 +52,7 @@ enum class shear_profile : int {
 template <class T = double>
 class shear_wind {
  public:
-  static constexpr component_info info{"shear_wind", "WS"};
+  static constexpr component_info info{"shear_wind", "WS", "easy"};
 
   static constexpr input<"h", "ft"> h{};
   static constexpr input<"cos_rol", "-", defaults_to(1.0)> cos_rol{};

@@ -18,7 +18,7 @@ namespace easy {
 template <class T = double>
 class wind_sum {
  public:
-  static constexpr component_info info{"wind_sum", "SV"};
+  static constexpr component_info info{"wind_sum", "SV", "easy"};
 
   static constexpr input<"ug", "ft/s", defaults_to(0.0)> ug{};
   static constexpr input<"vg", "ft/s", defaults_to(0.0)> vg{};
