@@ -44,8 +44,11 @@ foreach(source IN LISTS easy_test_sources)
   endif()
 endforeach()
 
-add_subdirectory(compile_fail)
+# The compile-time checks (compile-fail cases, header self-containment, the consumer projects)
+# run in the ordinary build only: a sanitizer instruments what runs, and they test the compiler's
+# verdict, which the instrumentation does not change.
 if(NOT EASY_SANITIZE)
+  add_subdirectory(compile_fail)
   include(${CMAKE_CURRENT_SOURCE_DIR}/support/header_checks.cmake)
   add_subdirectory(consumer)
 endif()
