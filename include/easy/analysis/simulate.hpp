@@ -155,6 +155,14 @@ struct event_record {
 /// What an event handler asks for.
 enum class event_action { proceed, stop };
 
+/// A function called after every recorded row with the history so far (e.g. the display
+/// easy::run_display, easy/io/run_display.hpp): a plain function pointer and its context, as
+/// warning_sink (no std::function). It runs between steps, never inside the right-hand side.
+struct row_sink {
+  void (*call)(void* context, const time_history& history) = nullptr;
+  void* context = nullptr;
+};
+
 struct simulation_options {
   double t0 = 0;                          ///< start time, s
   double t1 = 1;                          ///< end time, s
@@ -174,6 +182,7 @@ struct simulation_options {
   /// Per-state absolute tolerances, in the order of the state vector (bdf and simulate_cvode);
   /// empty: `atol` for every state.
   std::vector<double> atol_per_state{};
+  row_sink on_row{};                      ///< called after every recorded row (none by default)
 };
 
 template <class State>
@@ -935,6 +944,7 @@ class simulation_run {
       for (std::size_t c = 0; c < refs_.size(); ++c) row_[c] = snap[refs_[c]];
     }
     res_.history.append(t, row_);
+    if (o_.on_row.call != nullptr) o_.on_row.call(o_.on_row.context, res_.history);
   }
 
   /// The root of event k in [ta, tb] on the dense output: Illinois regula falsi, bisection as
