@@ -312,6 +312,12 @@ BENCHMARK(BM_chain_jacobian<easy::dual<32>, true>)->Name("BM_chain_jacobian/colo
 BENCHMARK(BM_chain_jacobian<easy::dual<16>, false>)->Name("BM_chain_jacobian/dense_dual16");
 BENCHMARK(BM_chain_jacobian<easy::dual<16>, true>)->Name("BM_chain_jacobian/coloured_dual16");
 BENCHMARK(BM_chain_jacobian<easy::dual<9>, true>)->Name("BM_chain_jacobian/coloured_dual9");
+BENCHMARK(BM_chain_jacobian<easy::dual<8>, false>)->Name("BM_chain_jacobian/dense_dual8");
+BENCHMARK(BM_chain_jacobian<easy::dual<8>, true>)->Name("BM_chain_jacobian/coloured_dual8");
+// The evaluator's default scalar (what simulate's bdf and rosenbrock4, trim and linearize use).
+using chain_default = easy::jacobian_evaluator<chain_model>::ad_scalar;
+BENCHMARK(BM_chain_jacobian<chain_default, false>)->Name("BM_chain_jacobian/dense_default");
+BENCHMARK(BM_chain_jacobian<chain_default, true>)->Name("BM_chain_jacobian/coloured_default");
 
 void BM_chain_jacobian_fd(benchmark::State& st) {
   const chain_sys sys = bench::make_chamber_chain<20>();

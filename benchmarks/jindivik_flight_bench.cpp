@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "easy/analysis/jacobian.hpp"
 #include "easy/analysis/simulate.hpp"
 #include "jindivik_data.hpp"
 #include "jindivik_model.hpp"
@@ -48,6 +49,33 @@ void BM_JindivikRhs(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_JindivikRhs);
+
+// One exact state Jacobian of the 46-state closed loop, dense and coloured (docs/benchmarks.md,
+// "Jacobians"): the evaluator's default scalar, and dual<32>, the default before it was capped
+// at 16 directions. "passes": AD evaluations of the model per Jacobian.
+template <class Scalar, bool Coloured>
+void BM_JindivikJacobian(benchmark::State& st) {
+  const flight& sys = trimmed();
+  easy::jacobian_evaluator<jindivik::flight_model, Scalar> jac(sys);
+  const auto x = sys.initial_state();
+  typename easy::jacobian_evaluator<jindivik::flight_model, Scalar>::state_matrix A;
+  for (auto _ : st) {
+    if constexpr (Coloured) {
+      jac.coloured_state_jacobian(x, 1.0, A);
+    } else {
+      jac.state_jacobian(x, 1.0, A);
+    }
+    benchmark::DoNotOptimize(A.data());
+    benchmark::ClobberMemory();
+  }
+  st.counters["passes"] = static_cast<double>(jac.passes()) / static_cast<double>(st.iterations());
+  st.counters["colours"] = jac.colours();
+}
+using default_scalar = easy::jacobian_evaluator<jindivik::flight_model>::ad_scalar;
+BENCHMARK(BM_JindivikJacobian<easy::dual<32>, false>)->Name("BM_JindivikJacobian/dense_dual32");
+BENCHMARK(BM_JindivikJacobian<easy::dual<32>, true>)->Name("BM_JindivikJacobian/coloured_dual32");
+BENCHMARK(BM_JindivikJacobian<default_scalar, false>)->Name("BM_JindivikJacobian/dense_default");
+BENCHMARK(BM_JindivikJacobian<default_scalar, true>)->Name("BM_JindivikJacobian/coloured_default");
 
 void BM_JindivikClosedLoop50s(benchmark::State& st) {
   flight sys = trimmed();

@@ -7,15 +7,50 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "easy/analysis/jacobian.hpp"
 #include "easy/components/blocks/first_order_lag.hpp"
 #include "easy/components/sources/signal_source.hpp"
+#include "easy/core/fixed_string.hpp"
 #include "stiff_models.hpp"
 #include "test_components.hpp"
 
+// Outside the anonymous namespace: a system holding it is a type of the headers
+// (-Wsubobject-linkage).
+namespace colouring_test {
+
+// 20 coupled cells in one component (so a full 20 x 20 pattern, 20 colours):
+//   dx_k/dt = -x_k + a x_(k-1) x_(k+1)   (indices modulo 20)
+template <class T = double>
+struct ring_cells {
+  static constexpr std::size_t n = 20;
+  static constexpr easy::component_info info{"ring_cells", ""};
+  template <std::size_t K>
+  static constexpr easy::state<easy::indexed_name<"x", K>, "-"> x{};
+  static constexpr auto ports = []<std::size_t... K>(std::index_sequence<K...>) {
+    return easy::port_list{x<K>...};
+  }(std::make_index_sequence<n>{});
+  struct params {
+    T a = 0.3;
+  };
+  static constexpr easy::parameter_table<1> parameter_info{{{"a", "-"}}};
+  explicit ring_cells(const params& p = {}) : p_(p) {}
+  const params& parameters() const { return p_; }
+  template <class Ctx>
+  void derivatives(Ctx& c) const {
+    [&]<std::size_t... K>(std::index_sequence<K...>) {
+      ((c.derivative(x<K>) = -c[x<K>] + p_.a * c[x<(K + n - 1) % n>] * c[x<(K + 1) % n>]), ...);
+    }(std::make_index_sequence<n>{});
+  }
+  params p_;
+};
+}  // namespace colouring_test
+
 namespace {
+
+using ring_model = easy::model<easy::instance<"ring", colouring_test::ring_cells>>;
 
 // u -> a -> g (gain, feedthrough) -> b -> c -> m.f (mass); m.acceleration (feedthrough from f)
 // -> e; u -> d. States in declaration order: a.fo, b.fo, c.fo, d.fo, m.x, m.v, e.fo.
@@ -88,6 +123,64 @@ TEST(JacobianColouring, FullPatternNeedsOneColourPerState) {
   jac.coloured_state_jacobian(x, 0.0, coloured);
   EXPECT_EQ(coloured, dense);
   EXPECT_EQ(jac.colours(), 3);
+}
+
+// Colours evaluated in chunks narrower than the colour count: the sparse model's 4 colours in
+// passes of 3 directions (colours 0-2, then 3) give the dense Jacobian exactly.
+TEST(JacobianColouring, ColoursInChunksNarrowerThanTheColourCount) {
+  easy::system<sparse_model> sys;
+  sys.set_params<"a">({.gain = 2, .tc = 0.1});
+  sys.set_params<"g">({.k = -3});
+  sys.set_params<"m">({.m = 4});
+  easy::jacobian_evaluator<sparse_model> jac(sys);
+  easy::jacobian_evaluator<sparse_model, easy::dual<3>> narrow(sys);
+  easy::jacobian_evaluator<sparse_model>::state_vector x;
+  x << 0.3, -0.2, 0.7, 1.1, 0.4, -0.5, 0.9;
+  easy::jacobian_evaluator<sparse_model>::state_matrix dense, coloured;
+  jac.state_jacobian(x, 0.4, dense);
+  coloured.setConstant(NAN);
+  narrow.coloured_state_jacobian(x, 0.4, coloured);
+  EXPECT_EQ(narrow.colours(), 4);
+  EXPECT_EQ(narrow.passes(), 2u);
+  EXPECT_EQ(coloured, dense);
+}
+
+
+// The default dual width is capped at 16 directions (wider duals are slower per direction,
+// docs/benchmarks.md "Jacobians"): 20 colours take two passes of 16, and the result equals a
+// single pass of dual<20> and four passes of dual<6> exactly, and the analytic partials.
+TEST(JacobianColouring, MoreColoursThanTheDefaultWidth) {
+  using capped = easy::jacobian_evaluator<ring_model>;
+  static_assert(capped::directions == 16);
+  static_assert(easy::jacobian_evaluator<sparse_model>::directions == 7);  // n_states below the cap
+  const easy::system<ring_model> sys;
+  capped jac(sys);
+  easy::jacobian_evaluator<ring_model, easy::dual<20>> wide(sys);
+  easy::jacobian_evaluator<ring_model, easy::dual<6>> narrow(sys);
+  capped::state_vector x;
+  for (Eigen::Index k = 0; k < 20; ++k) x[k] = 0.1 * static_cast<double>(k + 1) - 1.0;
+  capped::state_matrix dense, coloured, one_pass, four_passes;
+  jac.state_jacobian(x, 0.0, dense);
+  EXPECT_EQ(jac.passes(), 2u);
+  jac.coloured_state_jacobian(x, 0.0, coloured);
+  EXPECT_EQ(jac.colours(), 20);
+  EXPECT_EQ(jac.passes(), 4u);
+  wide.coloured_state_jacobian(x, 0.0, one_pass);
+  EXPECT_EQ(wide.passes(), 1u);
+  narrow.coloured_state_jacobian(x, 0.0, four_passes);
+  EXPECT_EQ(narrow.passes(), 4u);
+  EXPECT_EQ(coloured, dense);
+  EXPECT_EQ(one_pass, dense);
+  EXPECT_EQ(four_passes, dense);
+  const double a = 0.3;
+  for (Eigen::Index k = 0; k < 20; ++k) {
+    const Eigen::Index prev = (k + 19) % 20, next = (k + 1) % 20;
+    EXPECT_EQ(dense(k, k), -1.0);
+    EXPECT_DOUBLE_EQ(dense(k, prev), a * x[next]) << k;  // one product: exact up to rounding
+    EXPECT_DOUBLE_EQ(dense(k, next), a * x[prev]) << k;
+    EXPECT_EQ(dense.row(k).cwiseAbs().sum(), std::abs(dense(k, k)) + std::abs(dense(k, prev)) +
+                                                 std::abs(dense(k, next)));  // nothing else
+  }
 }
 
 TEST(JacobianColouring, CurtisPowellReidOnABandMatrix) {

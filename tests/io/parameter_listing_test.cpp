@@ -14,7 +14,9 @@
 #include "easy/core/model.hpp"
 #include "easy/core/system.hpp"
 
-namespace {
+// Outside the anonymous namespace: a system holding these is a type of the headers
+// (-Wsubobject-linkage).
+namespace listing_test {
 
 enum class fan_mode { stat = 1, dynamic = 2 };
 
@@ -64,6 +66,11 @@ struct explained {
   params p_;
 };
 
+}  // namespace listing_test
+
+namespace {
+
+using listing_test::explained;
 using two = easy::model<easy::instance<"ex", explained>, easy::instance<"lag", easy::first_order_lag>,
                         easy::external<"u", "ft">, easy::connect<"u", "ex.u">, easy::connect<"ex.y", "lag.fin">>;
 

@@ -14,7 +14,7 @@
 ///   C = dg/dx  [n_outputs × n_states]    D = dg/du  [n_outputs × n_externals]
 ///
 /// How: the evaluator holds a copy of the system rebound to an AD scalar (by default
-/// `easy::dual<K>`, K = min(n_states, 32), easy/core/dual.hpp; Eigen's `AutoDiffScalar` with a
+/// `easy::dual<K>`, K = min(n_states, 16), easy/core/dual.hpp; Eigen's `AutoDiffScalar` with a
 /// fixed-size derivative vector also works). Each call seeds up to K of the variables, evaluates
 /// the model once on the AD scalar and reads K columns of the Jacobian. With n_states <= K,
 /// `state_jacobian` is one AD pass; `jacobians` needs ceil((n_states + n_externals) / K)
@@ -98,10 +98,16 @@ struct ad_traits<S> {
   static double derivative(const S& s, int k) { return s.derivatives()[k]; }
 };
 
+/// The widest dual the evaluator uses by default. Wider is slower per direction: easy::dual
+/// unrolls its loops up to 16 directions, and a pass costs its width whatever the number of
+/// colours it serves. On the 60-state chain of docs/benchmarks.md ("Jacobians") 16 beats 32
+/// (dense and coloured) and 8 (coloured: 9 colours need two passes of 8).
+inline constexpr int max_default_directions = 16;
+
 template <class Model>
 constexpr int default_directions() {
   constexpr std::size_t n = system<Model, double>::n_states;
-  return n == 0 ? 1 : (n > 32 ? 32 : static_cast<int>(n));
+  return n == 0 ? 1 : (n > max_default_directions ? max_default_directions : static_cast<int>(n));
 }
 
 template <class T, std::size_t N>
