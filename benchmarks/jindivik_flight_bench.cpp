@@ -50,9 +50,9 @@ void BM_JindivikRhs(benchmark::State& st) {
 }
 BENCHMARK(BM_JindivikRhs);
 
-// One exact state Jacobian of the 46-state closed loop, dense and coloured (docs/benchmarks.md,
-// "Jacobians"): the evaluator's default scalar, and dual<32>, the default before it was capped
-// at 16 directions. "passes": AD evaluations of the model per Jacobian.
+// One exact state Jacobian of the closed loop (28 states), dense and coloured (docs/benchmarks.md,
+// "Jacobians"): the evaluator's default scalar, and dual<28>, the default (min(n_states, 32))
+// before it was capped at 16 directions. "passes": AD evaluations of the model per Jacobian.
 template <class Scalar, bool Coloured>
 void BM_JindivikJacobian(benchmark::State& st) {
   const flight& sys = trimmed();
@@ -72,8 +72,8 @@ void BM_JindivikJacobian(benchmark::State& st) {
   st.counters["colours"] = jac.colours();
 }
 using default_scalar = easy::jacobian_evaluator<jindivik::flight_model>::ad_scalar;
-BENCHMARK(BM_JindivikJacobian<easy::dual<32>, false>)->Name("BM_JindivikJacobian/dense_dual32");
-BENCHMARK(BM_JindivikJacobian<easy::dual<32>, true>)->Name("BM_JindivikJacobian/coloured_dual32");
+BENCHMARK(BM_JindivikJacobian<easy::dual<28>, false>)->Name("BM_JindivikJacobian/dense_dual28");
+BENCHMARK(BM_JindivikJacobian<easy::dual<28>, true>)->Name("BM_JindivikJacobian/coloured_dual28");
 BENCHMARK(BM_JindivikJacobian<default_scalar, false>)->Name("BM_JindivikJacobian/dense_default");
 BENCHMARK(BM_JindivikJacobian<default_scalar, true>)->Name("BM_JindivikJacobian/coloured_default");
 

@@ -82,15 +82,20 @@ TEST(JacobianColouring, PatternFromTheWiring) {
   EXPECT_EQ(row("e.fo"), (set{s("c.fo"), s("m.x"), s("m.v"), s("e.fo")}));  // via acceleration
 }
 
-// The exact Jacobian's nonzeros lie inside the pattern, and the coloured evaluation reproduces
-// the dense one exactly (the same derivative arithmetic, directions shared by columns that
-// share no row) in fewer directions.
-TEST(JacobianColouring, ColouredEqualsDense) {
+easy::system<sparse_model> make_sparse_system() {
   easy::system<sparse_model> sys;
   sys.set_params<"u">({easy::time_function::sine(1.0, 1.0, 0.0, 1.0)});
   sys.set_params<"a">({.gain = 2, .tc = 0.1});
   sys.set_params<"g">({.k = -3});
   sys.set_params<"m">({.m = 4});
+  return sys;
+}
+
+// The exact Jacobian's nonzeros lie inside the pattern, and the coloured evaluation reproduces
+// the dense one exactly (the same derivative arithmetic, directions shared by columns that
+// share no row) in fewer directions.
+TEST(JacobianColouring, ColouredEqualsDense) {
+  const auto sys = make_sparse_system();
   easy::jacobian_evaluator<sparse_model> jac(sys);
   easy::jacobian_evaluator<sparse_model>::state_vector x;
   x << 0.3, -0.2, 0.7, 1.1, 0.4, -0.5, 0.9;
@@ -128,10 +133,7 @@ TEST(JacobianColouring, FullPatternNeedsOneColourPerState) {
 // Colours evaluated in chunks narrower than the colour count: the sparse model's 4 colours in
 // passes of 3 directions (colours 0-2, then 3) give the dense Jacobian exactly.
 TEST(JacobianColouring, ColoursInChunksNarrowerThanTheColourCount) {
-  easy::system<sparse_model> sys;
-  sys.set_params<"a">({.gain = 2, .tc = 0.1});
-  sys.set_params<"g">({.k = -3});
-  sys.set_params<"m">({.m = 4});
+  const auto sys = make_sparse_system();
   easy::jacobian_evaluator<sparse_model> jac(sys);
   easy::jacobian_evaluator<sparse_model, easy::dual<3>> narrow(sys);
   easy::jacobian_evaluator<sparse_model>::state_vector x;
