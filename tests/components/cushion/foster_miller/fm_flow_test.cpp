@@ -39,12 +39,13 @@ TEST(FosterMillerFlow, ForceOfALevelSegmentIsItsFootprintLoad) {
   const dc::attitude<double> level{0, 1, 0, 1};
   // 0.5 ft footprint on a 2 ft segment at (3, 1.5), p_t 100 psf, rising at 0.2 ft/s, 40 lb·s/ft³.
   const double f = fm::force(loads, level, 0.5, 2.0, 100.0, 0.2, 40.0, 0.0, 0.0, 3.0, 1.5, 1.0, 0.8);
-  EXPECT_NEAR(f, 100 * 1.0 - 40 * 1.0 * 0.2, 1e-12);
-  EXPECT_NEAR(loads.fz, -f, 1e-12);
-  EXPECT_NEAR(loads.my, 3.0 * f, 1e-12);   // nose-up moment of a load ahead of the c.g.
-  EXPECT_NEAR(loads.mx, -1.5 * f, 1e-12);  // right-wing-up... a load on the right rolls left
+  EXPECT_NEAR(f, 100 * 1.0, 1e-12);                  // the pressure lift
+  const double total = 100 * 1.0 - 40 * 1.0 * 0.2;  // with the damping
+  EXPECT_NEAR(loads.fz, -total, 1e-12);
+  EXPECT_NEAR(loads.my, 3.0 * total, 1e-12);   // nose-up moment of a load ahead of the c.g.
+  EXPECT_NEAR(loads.mx, -1.5 * total, 1e-12);  // a load under the right side rolls left wing down
   fm::force_cushion(loads, level, 50.0, 10.0, 0.0, 0.0);
-  EXPECT_NEAR(loads.fz, -f - 500, 1e-12);
+  EXPECT_NEAR(loads.fz, -total - 500, 1e-12);
   // No footprint, no load.
   dc::body_loads<double> none;
   EXPECT_EQ(fm::force(none, level, 0.0, 2.0, 100.0, 0.2, 40.0, 0.0, 0.0, 3.0, 1.5, 1.0, 0.8), 0.0);

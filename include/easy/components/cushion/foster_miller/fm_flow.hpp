@@ -48,7 +48,7 @@ flows<T> flow(const T& pt_abs, const T& pc_abs, const T& pa_abs, const T& temp, 
 /// FORCE, one segment: footprint b [ft], width w [ft], trunk gauge pressure [psf], local height
 /// rate [ft/s], damping per ft² of footprint [lb·s/ft³], friction μ and its fade u/sqrt(u²+u_s²),
 /// plan point (x, y) and the attachment depth z [ft], local height hh [ft]. Returns the
-/// vertical ground reaction [lb] it added.
+/// pressure part p_t·b·w of the vertical reaction [lb] (the "lift", as TK reports it).
 template <class T>
 T force(detail::cushion::body_loads<T>& loads, const detail::cushion::attitude<T>& a, const T& b, double w,
         const T& pt, const T& hdot, const T& damping, const T& mu, const T& fade, double x, double y,
@@ -60,7 +60,7 @@ T force(detail::cushion::body_loads<T>& loads, const detail::cushion::attitude<T
   if (value_of(mu) > 0)
     loads.add_along_runway(a, T(-mu * pt * fa * fade), T(x - hh * a.st), T(y + hh * a.sp * a.ct),
                            T(z + hh * a.cp * a.ct));
-  return f;
+  return pt * fa;
 }
 
 /// FORCE, the cushion: p_c·A_c at the centroid (x, y) of its ground area.
