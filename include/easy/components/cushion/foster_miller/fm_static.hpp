@@ -13,10 +13,11 @@
 ///   load maps: lift and moments of eq. Q1's solution along h (heave), θ (pitch) or φ (roll)
 ///     with the other two held, the static stiffnesses' source.
 /// Both solved by Newton's method with a forward-difference Jacobian (relative step 1e-7) and
-/// step halving; eq. Q1 converged when every rate is below 1e-9 of its scale (psf/s), eq. Q2
+/// step halving (eq. Q2 also a trust region of 0.1 ft and 1 deg per step); eq. Q1 converged when every rate is below 1e-9 of its scale (psf/s), eq. Q2
 /// when the load residual is below 1e-9 W (lb) and the moments below 1e-9 W·ft.
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -136,11 +137,18 @@ static_point static_equilibrium(const basic_foster_miller_trunk<double, D>& fm, 
       qp[k] += steps[k];
       j.col(k) = (res(solve(qp, last)) - r) / steps[k];
     }
-    const Eigen::Vector3d dq = j.fullPivLu().solve(-r);
+    Eigen::Vector3d dq = j.fullPivLu().solve(-r);
+    // Trust region: at most 0.1 ft of height and 1 deg of attitude per step.
+    const double shrink = std::max({1.0, std::fabs(dq[0]) / 0.1, std::fabs(dq[1]), std::fabs(dq[2])});
+    dq /= shrink;
     double a = 1;
-    static_point trial;
+    static_point trial = last;
     for (int k = 0; k < 20; ++k, a *= 0.5) {
-      trial = solve(q + a * dq, last);
+      try {
+        trial = solve(q + a * dq, last);
+      } catch (const fatal_error&) {
+        continue;  // a crushed segment: outside the model, shorten the step
+      }
       if (trial.converged && res(trial).norm() < r.norm()) break;
     }
     q += a * dq;
