@@ -209,3 +209,42 @@ TEST(FosterMillerTrunk, RejectsBadParametersNamingTheInstance) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(FosterMillerTrunk, DynamicFanRestsOnTheStaticCharacteristic) {
+  // With DYNFAN the inverse of FMFAN (the PARAMS defaults), the dynamic-fan variant's rest
+  // point is the static-fan one and its fan flow lies on FMFAN; off the rest point the duct
+  // accelerates the flow by 60 g A/L (p_fan − p_t).
+  const fm_trunk s(fm_params());
+  const easy::foster_miller_trunk_dynamic_fan<> d(fm_params());
+  const auto a = fm::static_pressures(s, 2.0, 0.5, 0.0);
+  const auto b = fm::static_pressures(d, 2.0, 0.5, 0.0);
+  ASSERT_TRUE(a.converged && b.converged);
+  EXPECT_NEAR(a.pt, b.pt, 1e-7 * a.pt);
+  EXPECT_NEAR(a.pc, b.pc, 1e-7 * a.pc);
+  EXPECT_NEAR(b.wf, fm::fan_static_flow(fm_params().fan_static, b.pt, 1.0), 1e-7 * b.wf);
+  const fm::vehicle_pose<double> v{2.0, 0, 0.5 * easy::rad_per_deg, 0, 0, 0, 0, 0};
+  const auto r = d.evaluate(v, b.pt, b.pc, b.wf + 1.0, 1.0, 518.67, 14.696);
+  EXPECT_NEAR(r.p_fan, b.pt - 200.0 / 45, 1e-9);
+  EXPECT_NEAR(r.wf_rate, 60 * fm::gravity_ft_s2 * 0.5 / 4.0 * (-200.0 / 45), 1e-9);
+  // The dynamic variant has the fan state.
+  using dyn_system = easy::system<easy::model<
+      easy::instance<"fm", easy::foster_miller_trunk_dynamic_fan>, easy::external<"h", "ft">,
+      easy::external<"zd", "ft/s">, easy::external<"pit", "deg">, easy::external<"pitd", "deg/s">,
+      easy::connect<"h", "fm.h">, easy::connect<"zd", "fm.zd">, easy::connect<"pit", "fm.pit">,
+      easy::connect<"pitd", "fm.pitd">>>;
+  dyn_system sys;
+  sys.set_params<"fm">(fm_params());
+  sys.set_input("h", 2.0);
+  sys.set_input("pit", 0.5);
+  auto x = sys.initial_state();
+  x[sys.state_index("fm.pt")] = b.pt;
+  x[sys.state_index("fm.pc")] = b.pc;
+  x[sys.state_index("fm.wf")] = b.wf;
+  auto dx = x;
+  sys(x, dx, 0.0);
+  for (const char* n : {"fm.pt", "fm.pc", "fm.wf"}) EXPECT_LT(std::abs(dx[sys.state_index(n)]), 1e-4) << n;
+}
+
+}  // namespace

@@ -76,6 +76,33 @@ struct trunk_point {
   T lift{}, lambda{}, h_side{}, w_supply{}, p_fan{}, valve_area{}, fan_power{};
   T pt_rate{}, pc_rate{}, wf_rate{};
 };
+/// PARAMS: the defaults are a small test vehicle's trunk (12 ft × 6 ft racetrack, ~3,200 lb).
+template <class T>
+struct trunk_params {
+  foster_miller::planform plan{};       ///< SEGMNT: racetrack planform and segment counts
+  foster_miller::trunk_shape shape{};   ///< TRUNK, HYCURV: side and end circles, H(λ)
+  double ceiling_z = 1.0;               ///< depth of the cushion ceiling below the c.g. [ft]
+  double cushion_volume = 2.0;          ///< V_c0, cushion volume outside the model [ft³] (>= 0)
+  double trunk_volume = 1.0;            ///< V_t0, plenum volume of the trunk [ft³] (>= 0)
+  T polytropic_n = 1.4;                 ///< n, 1 (isothermal) .. 1.67 [-]
+  double side_jet_area = 1.0;           ///< jet holes into the cushion per ft of side segment [in²/ft]
+  double end_jet_area = 1.0;            ///< ... per ft of end segment [in²/ft]
+  double hole_density = 0;              ///< footprint holes per ft² of flattened membrane [in²/ft²]
+  T cd_jet = 0.6;                       ///< discharge coefficient of the jets [-] (0..1)
+  T cd_gap = 0.6;                       ///< of the daylight gap [-] (0..1)
+  T cd_footprint = 0.3;                 ///< of the footprint holes through the film [-] (0..1)
+  T cd_relief = 0.6;                    ///< of the relief valve [-] (0..1)
+  T film_gap = 0.002;                   ///< air-film clearance added to every segment's gap [ft] (>= 0)
+  std::vector<double> fan_static{45.0, -0.225};       ///< FMFAN a_k: W = Σ a_k p^k [lb/min, psf]
+  std::vector<double> fan_dynamic{200.0, -200.0 / 45};///< DYNFAN b_k: p = Σ b_k W^k [psf, lb/min]
+  double duct_length = 4.0;             ///< L_d, fan duct length [ft] (> 0, dynamic fan)
+  double duct_area = 0.5;               ///< A_d, fan duct area [ft²] (> 0, dynamic fan)
+  foster_miller::relief_valve valve{};  ///< VALVE: poppet dimensions (diameter 0: none)
+  T damping = 500;                      ///< trunk damping per ft² of footprint [lb·s/ft³] (>= 0)
+  T friction = 0;                       ///< μ, runway friction of the footprint [-] (0..2)
+  T friction_speed = 0.5;               ///< u_s, friction fade speed [ft/s] (> 0)
+  terrain_params<double> ground{};      ///< PROFILE: the runway (TERRA), flat by default
+};
 }  // namespace foster_miller
 
 template <class T = double, bool DynamicFan = false>
@@ -141,32 +168,8 @@ class basic_foster_miller_trunk {
                        w_supply, p_fan, w_jet, w_leak, w_perf, w_relief, valve_area, fan_power};
   }();
 
-  /// PARAMS: the defaults are a small test vehicle's trunk (12 ft × 6 ft racetrack, ~3,200 lb).
-  struct params {
-    foster_miller::planform plan{};       ///< SEGMNT: racetrack planform and segment counts
-    foster_miller::trunk_shape shape{};   ///< TRUNK, HYCURV: side and end circles, H(λ)
-    double ceiling_z = 1.0;               ///< depth of the cushion ceiling below the c.g. [ft]
-    double cushion_volume = 2.0;          ///< V_c0, cushion volume outside the model [ft³] (>= 0)
-    double trunk_volume = 1.0;            ///< V_t0, plenum volume of the trunk [ft³] (>= 0)
-    T polytropic_n = 1.4;                 ///< n, 1 (isothermal) .. 1.67 [-]
-    double side_jet_area = 1.0;           ///< jet holes into the cushion per ft of side segment [in²/ft]
-    double end_jet_area = 1.0;            ///< ... per ft of end segment [in²/ft]
-    double hole_density = 0;              ///< footprint holes per ft² of flattened membrane [in²/ft²]
-    T cd_jet = 0.6;                       ///< discharge coefficient of the jets [-] (0..1)
-    T cd_gap = 0.6;                       ///< of the daylight gap [-] (0..1)
-    T cd_footprint = 0.3;                 ///< of the footprint holes through the film [-] (0..1)
-    T cd_relief = 0.6;                    ///< of the relief valve [-] (0..1)
-    T film_gap = 0.002;                   ///< air-film clearance added to every segment's gap [ft] (>= 0)
-    std::vector<double> fan_static{45.0, -0.225};       ///< FMFAN a_k: W = Σ a_k p^k [lb/min, psf]
-    std::vector<double> fan_dynamic{200.0, -200.0 / 45};///< DYNFAN b_k: p = Σ b_k W^k [psf, lb/min]
-    double duct_length = 4.0;             ///< L_d, fan duct length [ft] (> 0, dynamic fan)
-    double duct_area = 0.5;               ///< A_d, fan duct area [ft²] (> 0, dynamic fan)
-    foster_miller::relief_valve valve{};  ///< VALVE: poppet dimensions (diameter 0: none)
-    T damping = 500;                      ///< trunk damping per ft² of footprint [lb·s/ft³] (>= 0)
-    T friction = 0;                       ///< μ, runway friction of the footprint [-] (0..2)
-    T friction_speed = 0.5;               ///< u_s, friction fade speed [ft/s] (> 0)
-    terrain_params<double> ground{};      ///< PROFILE: the runway (TERRA), flat by default
-  };
+  /// PARAMS (shared by the static- and dynamic-fan variants).
+  using params = foster_miller::trunk_params<T>;
   static constexpr parameter_table<23> parameter_info{{{"plan", "table"},
                                                        {"shape", "table"},
                                                        {"ceiling_z", "ft"},
