@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "elastic_test_support.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -127,14 +129,7 @@ TEST(TrunkSideElastic, StrainEnergyBalancesPressureAndGroundWork) {
 
 template <class F>
 void expect_error(F&& f, const std::string& parameter) {
-  try {
-    f();
-    ADD_FAILURE() << "no error for " << parameter;
-  } catch (const easy::parameter_error& e) {
-    EXPECT_EQ(e.parameter(), parameter) << e.what();
-    EXPECT_EQ(e.instance(), "side") << e.what();
-    EXPECT_NE(std::string(e.what()).find("SIDEFS"), std::string::npos) << e.what();
-  }
+  elastic_test::expect_parameter_error(f, parameter, "side", "SIDEFS");
 }
 
 TEST(TrunkSideElastic, RejectsBadInputs) {

@@ -79,7 +79,8 @@ struct membrane_law {
   /// N = K eps, K [lb/ft] (tension per unit strain).
   static membrane_law linear(double stiffness) { return {{0.0, 1.0}, {0.0, stiffness}}; }
 
-  /// The strain under tension N >= 0 (the table's inverse, extended with its last slope).
+  /// The strain under tension N (the table's inverse, extended with its last slope above the
+  /// table and with its first below 0).
   [[nodiscard]] double strain_at(double n) const noexcept {
     std::size_t k = 1;
     while (k + 1 < tension.size() && n > tension[k]) ++k;
@@ -128,11 +129,12 @@ inline constexpr component_info side_elastic_info{"trunk_side_elastic", "SIDEFS"
                         format_number(value), std::move(rule));
 }
 
-/// Validates a membrane law, attributing errors to `element` of component `info`.
+/// Validates a membrane law, attributing errors to `element` of component `info`; the
+/// parameters are named `name`.strain and `name`.tension.
 inline void validate_law(const component_info& info, const std::string& element,
-                         const membrane_law& law) {
-  auto fail = [&](std::string parameter, double value, std::string rule) {
-    throw parameter_error(info.label(), element, std::move(parameter), format_number(value),
+                         const membrane_law& law, const std::string& name = "law") {
+  auto fail = [&](const std::string& parameter, double value, std::string rule) {
+    throw parameter_error(info.label(), element, name + parameter.substr(3), format_number(value),
                           std::move(rule));
   };
   if (law.strain.size() != law.tension.size())
