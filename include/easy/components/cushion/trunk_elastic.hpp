@@ -138,6 +138,17 @@ class trunk_elastic {
   template <std::size_t K>
   static constexpr output<indexed_name<"mon_n", K>, "lb/ft", motion> mon_n{};
 
+  /// The default ELAS type: one side section, 4 ft membrane (built in steps: GCC 12 warns
+  /// falsely on a nested designated initializer with a string here).
+  static std::vector<trunk_elastic_type> default_elastic() {
+    std::vector<trunk_elastic_type> v(1);
+    v[0].section.length = 4;
+    v[0].section.inner_y = -1.5;
+    v[0].section.inner_z = 0.3;
+    v[0].section.name = "side";
+    return v;
+  }
+
   static constexpr auto ports = []<std::size_t... K>(std::index_sequence<K...>) {
     return port_list{h, zd, pit, pitd, rol, rold, x, u, w_fan, t_fan, p_amb, brake, pt, pc,
                      pt_abs, pc_abs, tt, tc, vt, vc, vt_rate, vc_rate, vt_dpt, fx, fy, fz, mx, my,
@@ -146,9 +157,7 @@ class trunk_elastic {
   }(std::make_index_sequence<trunk_elastic_monitor_slots>{});
 
   struct params {
-    std::vector<trunk_elastic_type> elastic{trunk_elastic_type{
-        .section = {.length = 4, .outer_y = 0, .outer_z = 0, .inner_y = -1.5, .inner_z = 0.3,
-                    .name = "side"}}};  ///< ELAS element types (solved at construction)
+    std::vector<trunk_elastic_type> elastic = default_elastic();  ///< ELAS types (solved at construction)
     std::vector<trunk_elastic_section_type> types{trunk_elastic_section_type{}};  ///< 1..6
     std::vector<trunk_element> elements =                       ///< the periphery
         racetrack_periphery(0, 8, 3, 1.5, 2, 3, 0, 0);
@@ -382,10 +391,11 @@ class trunk_elastic {
     if (xs.empty()) return std::nullopt;
     require(info, xs.size() >= 2, xname, xs.size(), "a table needs at least two breakpoints (or none)");
     for (std::size_t i = 0; i < xs.size(); ++i) {
-      const std::string at = "[" + std::to_string(i) + "]";
-      require(info, std::isfinite(xs[i]) && (i == 0 || xs[i] > xs[i - 1]), xname + at, xs[i],
+      require(info, std::isfinite(xs[i]) && (i == 0 || xs[i] > xs[i - 1]),
+              std::string(xname) + "[" + std::to_string(i) + "]", xs[i],
               "the breakpoints must be finite and strictly increasing");
-      require(info, std::isfinite(ys[i]) && ys[i] >= 0, yname + at, ys[i],
+      require(info, std::isfinite(ys[i]) && ys[i] >= 0,
+              std::string(yname) + "[" + std::to_string(i) + "]", ys[i],
               "the table values must be finite and not negative");
     }
     return table1d(xs, ys);
