@@ -129,6 +129,8 @@ class air_bag_element_table {
   [[nodiscard]] double free_height() const noexcept { return H_ * l_; }
   /// The deepest tabulated Z0 [ft].
   [[nodiscard]] double min_height() const noexcept { return z_axis_.front() * l_; }
+  /// The free section's anchor g (its lowest point's, air_bag_shape) [ft].
+  [[nodiscard]] double free_anchor() const noexcept { return free_anchor_ * l_; }
   /// The free section's area [ft^2].
   [[nodiscard]] double free_area() const noexcept { return free_area_ * l_ * l_; }
   [[nodiscard]] const table2d& table(quantity q) const noexcept { return tables_[q]; }
@@ -159,11 +161,13 @@ class air_bag_element_table {
   /// The values at depth z0 [ft] with the footprint anchored at g [ft] (section plane): MUT
   /// from the inverse arrays (see the top), and the area's partials of eq. B2 (the same
   /// look-up on a two-direction dual, values only; zero where the look-up is held or free).
+  /// `limit` (default: the table's max_friction) caps |MUT|: a footprint anchored beyond the
+  /// reach of the limit has slid; the shape is that at the limit (zero derivative in g).
   template <class T>
-  [[nodiscard]] air_bag_element_values<T> at(const T& z0, const T& g) const {
-    auto v = anchored(z0, g);
+  [[nodiscard]] air_bag_element_values<T> at(const T& z0, const T& g, double limit = HUGE_VAL) const {
+    auto v = anchored(z0, g, limit);
     if (v.contact && value_of(z0) >= z_axis_.front() * l_) {
-      const auto d = anchored(dual<2>(value_of(z0), 0), dual<2>(value_of(g), 1));
+      const auto d = anchored(dual<2>(value_of(z0), 0), dual<2>(value_of(g), 1), limit);
       v.area_rate = T(d.area.derivative(0));
       v.area_rate_anchor = T(d.area.derivative(1));
     }
@@ -174,7 +178,7 @@ class air_bag_element_table {
   static inline const component_info info{"air_bag_element_table", "ICB"};
 
   template <class T>
-  air_bag_element_values<T> anchored(const T& z0, const T& g) const {
+  air_bag_element_values<T> anchored(const T& z0, const T& g, double limit) const {
     const T zn = T(z0 / l_);
     if (!(value_of(zn) < H_)) return at_friction(z0, T(0.0));
     const T zc = easy::max(zn, z_axis_.front());
@@ -182,7 +186,8 @@ class air_bag_element_table {
     const bool out = value_of(shift) >= 0;
     const T reach = T((out ? reach_out_(zc) : reach_in_(zc)) * l_ + 1e-6 * l_);
     const T xi = easy::clamp(T(shift / reach), -1.0, 1.0);
-    return at_friction(z0, T(inverse_(zc, xi)));
+    const double cap = std::min(limit, type_.max_friction);
+    return at_friction(z0, easy::clamp(T(inverse_(zc, xi)), -cap, cap));
   }
 
   [[noreturn]] void fail(const std::string& parameter, double value, const std::string& rule) const {
