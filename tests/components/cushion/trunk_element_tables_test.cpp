@@ -320,6 +320,43 @@ TEST(TrunkElementTable, SlopesEqualTheDualDerivatives) {
               1e-6);
 }
 
+// at_and_area_slope(): its values are `at`'s (the same arithmetic: equal) and its dA_x/dh equals
+// the derivative of `at`'s area on a one-direction dual in h at fixed lambda, the quantity TK's
+// volume rate used before this look-up, for the membrane in contact (inside cells, across
+// lambda), free, beyond the table, outside the lambda grid, and for the frozen model in contact
+// (deep and near touchdown, where the chord's dA/dh = b comes from the series branch), free and
+// held. 1e-12 ft: rounding of O(1) sums of the 16-point stencil (the frozen b, O(1) ft).
+// On an AD scalar the values are the dual `at` and the slope is the double one.
+TEST(TrunkElementTable, AreaSlopeEqualsTheDualDerivative) {
+  using d1 = easy::dual<1>;
+  const trunk_element_table frozen(trunk_element_type{
+      .section = side(), .model = trunk_element_model::frozen, .design_lambda = 0.6});
+  const double hf = frozen.frozen_shape().free_height;
+  for (const trunk_element_table* t : {&side_table(), &frozen}) {
+    for (auto [h, lam] : {std::pair{0.9, 0.437}, std::pair{1.3, 0.212}, std::pair{2.5, 0.66},
+                          std::pair{0.2, 0.5}, std::pair{1.0, 0.98}, std::pair{1.2, 0.02},
+                          std::pair{hf - 1e-7, 0.5}, std::pair{hf - 0.4, 0.7}}) {
+      double slope = -1;
+      const auto v = t->at_and_area_slope(h, lam, slope);
+      const auto a = t->at(h, lam);
+      const auto d = t->at(d1(h, 0), d1(lam));
+      EXPECT_EQ(v.contact, a.contact);
+      EXPECT_EQ(v.area, a.area) << t->name() << " h " << h;
+      EXPECT_EQ(v.footprint, a.footprint) << t->name() << " h " << h;
+      EXPECT_EQ(v.cushion_edge_y, a.cushion_edge_y) << t->name() << " h " << h;
+      EXPECT_NEAR(slope, d.area.derivative(0), 1e-12) << t->name() << " h " << h << " lambda " << lam;
+    }
+  }
+  double slope = -1;
+  const auto w = side_table().at_and_area_slope(d1(0.9, 0), d1(0.437), slope);
+  EXPECT_EQ(w.area.value(), side_table().at(0.9, 0.437).area);
+  EXPECT_EQ(w.area.derivative(0), side_table().at(d1(0.9, 0), d1(0.437)).area.derivative(0));
+  double plain = 0;
+  (void)side_table().at_and_area_slope(0.9, 0.437, plain);
+  EXPECT_EQ(slope, plain);
+  EXPECT_GT(slope, 0.0);  // in contact the section grows with the height
+}
+
 // ---- frozen model -------------------------------------------------------------------------------
 
 // The frozen footprint and area against an independent intersection: the frozen free shape's

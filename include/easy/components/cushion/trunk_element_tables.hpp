@@ -208,6 +208,25 @@ class trunk_element_table {
     return v;
   }
 
+  /// The values of `at` and, in `area_dh`, dA_x/dh [ft] at fixed lambda on doubles (at the
+  /// values of the arguments): what a trunk's volume rate needs, from one look-up. Equals the
+  /// derivative of `at`'s area on a one-direction dual in h to rounding (tested), at the cost
+  /// of one more 16-point sum (membrane) or none (frozen: dA/dh = b, the cut's chord); zero
+  /// where `at` clamps or the element is free.
+  template <class T>
+  [[nodiscard]] trunk_element_values<T> at_and_area_slope(const T& height, const T& lambda,
+                                                          double& area_dh) const {
+    trunk_element_values<T> v;
+    if (type_.model == trunk_element_model::frozen) {
+      frozen_eval<false, T>(height, v, nullptr);
+      const bool held = value_of(v.compression) > type_.compression.back();
+      area_dh = v.contact && !held ? value_of(v.footprint) : 0.0;
+    } else {
+      membrane_eval<false, T>(height, lambda, v, nullptr, nullptr, &area_dh);
+    }
+    return v;
+  }
+
   /// The values and their partial derivatives in h [1/ft] and lambda, in the scalar T (the
   /// derivatives of the same interpolant, so they are consistent with `at` and with AD):
   /// what volume and area rates need, dV/dt = sum (dA/dh dh/dt + dA/dlambda dlambda/dt) ds,
@@ -350,9 +369,11 @@ class trunk_element_table {
   }
 
   // The membrane look-up; with Slopes also the partial derivatives in h (dh) and lambda (dl).
+  // With area_dh, also dA_x/dh at fixed lambda on doubles (at_and_area_slope).
   template <bool Slopes, class T>
   void membrane_eval(const T& height, const T& lambda, trunk_element_values<T>& v,
-                     trunk_element_values<T>* dh, trunk_element_values<T>* dl) const {
+                     trunk_element_values<T>* dh, trunk_element_values<T>* dl,
+                     double* area_dh = nullptr) const {
     // The lambda stencil, shared by H and the 2-D tables; its derivative is zero outside.
     const bool lambda_inside =
         value_of(lambda) >= height_.low() && value_of(lambda) <= height_.high();
@@ -368,9 +389,26 @@ class trunk_element_table {
     v.contact = value_of(u) > 0;
     const auto& ub = type_.compression;
     const bool u_inside = v.contact && value_of(u) <= ub.back();
-    const cubic_stencil<T> su = weights<Slopes>(
-        compression_axis_, v.contact ? easy::clamp(u, ub.front(), ub.back()) : T(0.0), u_inside);
+    const T uq = v.contact ? easy::clamp(u, ub.front(), ub.back()) : T(0.0);
+    const cubic_stencil<T> su = Slopes || area_dh != nullptr
+                                    ? weights<true>(compression_axis_, uq, u_inside)
+                                    : weights<false>(compression_axis_, uq, u_inside);
     const std::array<T, packed_count> r = contract2(sl.w, su.w, sl.start, su.start);
+    if (area_dh != nullptr) {
+      // d/dh of A_x = l^2 sum w_l(lambda) w_u(u) f at fixed lambda: through u only, du/dh =
+      // -1/(l stroke); zero where u is clamped (free, or beyond the last compression).
+      double sum = 0;
+      if (u_inside) {
+        const std::size_t nu = type_.compression.size();
+        for (std::size_t a = 0; a <= degree; ++a) {
+          const double* row = packed_.data() + ((sl.start + a) * nu + su.start) * packed_count + 1;
+          double inner = 0;
+          for (std::size_t k = 0; k <= degree; ++k) inner += value_of(su.dw[k]) * row[k * packed_count];
+          sum += value_of(sl.w[a]) * inner;
+        }
+      }
+      *area_dh = u_inside ? -sum * l_ / value_of(stroke) : 0.0;
+    }
     // b, the outer edge and s_begin are interpolated; the cushion edge and s_end follow from
     // the loaded shape's identities y_c = y_o - b, s_end = s_begin + b (the interpolation is
     // linear in the data, so this equals their own tables to rounding).

@@ -379,13 +379,13 @@ class trunk_inelastic {
       return s;
     }
     const auto& table = (*ic_)[static_cast<std::size_t>(type.ic)];
-    const auto v = table.at(hh, lambda);
-    // ∂A_x/∂h at fixed lambda: the same look-up on a one-direction dual (values only).
-    const auto d = table.at(dual<1>(value_of(hh), 0), dual<1>(value_of(lambda)));
+    // The values and ∂A_x/∂h at fixed lambda (on doubles) from one look-up.
+    double area_dh = 0;
+    const auto v = table.at_and_area_slope(hh, lambda, area_dh);
     dc::section_point<T> s;
     s.footprint = v.footprint;
     s.area = v.area;
-    s.area_rate = T(d.area.derivative(0));
+    s.area_rate = T(area_dh);
     // Section y is outboard; the reference line is the element's reference point. The trunk is
     // taken to lie inboard of it (put the reference at the outer attachment).
     s.inboard_area = v.area;
