@@ -1,7 +1,8 @@
 // The ACLS drop test (seed §4.6.1 TK on §4.3.6 TT): a Jindivik-size vehicle on an inelastic trunk
 // fed by a fan (data/acls_drop_test.json, every number sourced or estimated). Static equilibrium
 // by easy::trim (fan flow = leakage, lift = weight, pitching moment zero), then drops at 2..12
-// ft/s from 0.1 ft above it, integrated by the stiff integrator (rosenbrock4, exact Jacobian).
+// ft/s from 0.1 ft above it, integrated by the stiff integrator (bdf: the exact Jacobian, reused over
+// ~38 steps; 3-4x faster than rosenbrock4 on this model at the same tolerances, docs/benchmarks.md).
 // Writes acls_drop_test.csv (every sink rate), acls_drop_test.png (height, load factor, trunk
 // and cushion pressure, footprint against time), acls_drop_peaks.csv/png (peak load factor
 // against sink rate), acls_drop_load_map.csv/png (static lift and pitching moment over heave
@@ -54,7 +55,7 @@ int main() try {
     x0[sys.state_index("rb.w")] = s;
     sys.set_initial_state(x0);
     const auto run = easy::simulate<easy::with_stiff>(
-        sys, {.t1 = t_end, .method = easy::integrator::rosenbrock4, .rtol = 1e-6, .atol = 1e-8,
+        sys, {.t1 = t_end, .method = easy::integrator::bdf, .rtol = 1e-6, .atol = 1e-8,
               .print_interval = dt_print, .record = names});
     const auto& h = run.history;
     double n = 0, pt = 0, afp = 0;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "drop_model.hpp"
 #include "easy/components/pneumatics/turbofan.hpp"
@@ -49,6 +50,8 @@ TEST(TrunkInelasticFan, FanFedTrunkReachesTheStaticEquilibrium) {
   const auto x0 = sys.initial_state();
   auto v = [&](const char* n) { return sys.value(n, x0, 0.0); };
   const double w3 = v("fan.w3");
+  std::printf("equilibrium: h %.4f ft, p_t %.2f psfg, p_c %.2f psfg, P1 %.3f psia, W3 %.3f lb/min (turbine %.3f, entrained %.3f), T3 %.2f R\n",
+              v("rb.h"), v("tk.pt"), v("tk.pc"), v("fan.p1"), w3, v("fan.wt"), v("fan.w2"), v("fan.t3"));
   ASSERT_GT(w3, 1.0);
   // The turbine passes the drive air: P1 steady. Tolerance 1e-8 of the flows: trim's residual
   // 1e-10 on the scaled derivatives.
