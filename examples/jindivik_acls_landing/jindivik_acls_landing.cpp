@@ -1,5 +1,5 @@
 // The Jindivik ACLS landing: trimmed approach on a glide slope, flare, touchdown on the air
-// cushion (first trunk contact), slide-out with runway friction, stop; one rosenbrock4 run with
+// cushion (first trunk contact), slide-out with runway friction, stop; one easy::bdf run with
 // the phase changes as state events. Prints the landing summary; writes
 // jindivik_acls_landing.csv and jindivik_acls_landing.png. Run with --help for the options.
 #include <cstdio>
@@ -108,7 +108,7 @@ int main(int argc, char** argv) try {
   } else {
     for (const auto& e : s.exceedances) std::printf("  LIMIT EXCEEDED      %s\n", e.c_str());
   }
-  std::printf("integration: rosenbrock4, %zu steps (%zu rejected), %zu RHS, %zu Jacobians, %zu restarts\n",
+  std::printf("integration: bdf, %zu steps (%zu rejected), %zu RHS, %zu Jacobians, %zu restarts\n",
               sim.steps, sim.rejected_steps, sim.rhs_evaluations, sim.jacobian_evaluations, sim.restarts);
 
   // CSV of the recording plus the load factor; the plots

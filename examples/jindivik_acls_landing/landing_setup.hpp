@@ -308,9 +308,11 @@ struct landing_run {
   landing_summary summary;
 };
 
-/// The phases as events of one rosenbrock4 run from the trimmed approach; the summary.
+/// The phases as events of one stiff run (easy::bdf by default; rosenbrock4 for comparison) from
+/// the trimmed approach; the summary.
 inline landing_run run_landing(landing_system& sys, const landing_data& d, const run_options& o,
-                               const jindivik::flight_point& fp, double print_interval = 0.01) {
+                               const jindivik::flight_point& fp, double print_interval = 0.01,
+                               easy::integrator method = easy::integrator::bdf) {
   std::vector<easy::state_event> events{
       {.signal = "rb.h", .direction = easy::crossing::falling, .level = o.flare_height, .name = "flare"},
       {.signal = "tk.a_fp", .direction = easy::crossing::rising, .level = 1e-4, .name = "touchdown"},
@@ -329,7 +331,7 @@ inline landing_run run_landing(landing_system& sys, const landing_data& d, const
   landing_run out;
   out.sim = easy::simulate<easy::with_stiff>(
       sys,
-      {.t1 = o.t_max, .method = easy::integrator::rosenbrock4, .dt = 1e-3, .rtol = 1e-6, .atol = 1e-6,
+      {.t1 = o.t_max, .method = method, .dt = 1e-3, .rtol = 1e-6, .atol = 1e-6,
        .max_dt = 0.05, .print_interval = print_interval, .record = recorded_signals(), .events = events,
        .event_tol = 1e-8},
       handler);

@@ -4,6 +4,9 @@
 //     energy equals the work of all applied loads, and the trunk's share of that work equals
 //     minus (the work done on the trunk and cushion air + the friction work), both integrated
 //     from the recorded loads, velocities, pressures and volume rates;
+//   - the settled state on the cushion equals the static equilibrium found by easy::trim, and
+//     that equilibrium has no growing mode other than the slow runway-speed root (linearize +
+//     modal_analysis: the self-excited heave and pitch of docs/landing.md are gone);
 //   - a steeper approach touches down faster and loads the airframe more;
 //   - a golden summary (calm air: the seed does not enter);
 //   - bad options are named errors.
@@ -16,6 +19,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "easy/analysis/modal.hpp"
 #include "landing_setup.hpp"
 
 namespace {
@@ -42,13 +46,13 @@ prepared prepare(double sink_rate, double turbulence, double stop_speed = 0) {
   return p;
 }
 
-/// The landing in calm air, recorded finely for the energy integrals, ended ("stop") at 120 ft/s
-/// of runway speed to keep the test short (the first 12 s or so of slide-out).
+/// The landing in calm air from a 60 ft final to the stop (1.7 ft/s), recorded finely for the
+/// energy integrals (easy::bdf: about 0.3 s of CPU at -O1).
 struct LandingTest : ::testing::Test {
   static inline prepared* base = nullptr;
   static inline landing::landing_run* run = nullptr;
   static void SetUpTestSuite() {
-    base = new prepared(prepare(8.0, 0.0, 120.0));
+    base = new prepared(prepare(8.0, 0.0));
     run = new landing::landing_run(landing::run_landing(base->sys, base->data, base->opt, base->fp, 0.002));
   }
   static void TearDownTestSuite() {
@@ -128,6 +132,52 @@ TEST_F(LandingTest, EnergyBookkeepingFromTouchdownToStop) {
   EXPECT_GT(w_friction, 0);  // friction only takes energy out
 }
 
+// After the stop, 15 s more at idle: the state settles on the static equilibrium that trim
+// finds from it (a slow creep where the footprint friction balances the idle thrust less drag).
+TEST_F(LandingTest, SettledStateIsTheStaticEquilibrium) {
+  auto sys = base->sys;
+  sys.set_initial_state(run->sim.final_state);
+  const double t0 = run->sim.final_time;
+  const auto settle = easy::simulate<easy::with_stiff>(
+      sys, {.t0 = t0, .t1 = t0 + 15, .method = easy::integrator::bdf, .rtol = 1e-8, .atol = 1e-8,
+            .print_interval = 0.5, .record = {"rb.h", "rb.pit", "tk.pt", "tk.pc", "rb.xd"}});
+  sys.set_initial_state(settle.final_state);
+  auto eq = sys;
+  easy::trim_spec spec;
+  spec.hold("rb.yaw").unsteady("rb.yaw").hold("pos.x").unsteady("pos.x");
+  const auto r = easy::trim(eq, spec, {.time = settle.final_time, .tolerance = 1e-7});
+  r.require_converged();
+  r.apply(eq);
+  const auto& xs = settle.final_state;
+  const auto& xe = eq.initial_state();
+  auto at = [&](const auto& x, const char* n) { return x[static_cast<Eigen::Index>(sys.state_index(n))]; };
+  std::printf("settled: z %.5f ft, pit %.5f deg, pt %.4f psfg, pc %.4f psfg, u %.5f ft/s; trim: %.5f, %.5f, %.4f, %.4f, %.5f\n",
+              at(xs, "rb.z"), at(xs, "rb.pit"), at(xs, "tk.pt"), at(xs, "tk.pc"), at(xs, "rb.u"), at(xe, "rb.z"),
+              at(xe, "rb.pit"), at(xe, "tk.pt"), at(xe, "tk.pc"), at(xe, "rb.u"));
+  // The slowest oscillatory mode on the cushion (pitch, about 12-20 rad/s at a damping ratio of
+  // about 0.02, time constant under 4 s) has decayed by e^-4 in 15 s from an amplitude of a few
+  // hundredths of a degree at the stop: the remainder is below 1 mm of height, 0.01 deg and
+  // 0.05 psf (the trim itself converges to 1e-7).
+  EXPECT_NEAR(at(xs, "rb.z"), at(xe, "rb.z"), 1e-3);
+  EXPECT_NEAR(at(xs, "rb.pit"), at(xe, "rb.pit"), 1e-2);
+  EXPECT_NEAR(at(xs, "tk.pt"), at(xe, "tk.pt"), 5e-2);
+  EXPECT_NEAR(at(xs, "tk.pc"), at(xe, "tk.pc"), 5e-2);
+  EXPECT_NEAR(at(xs, "rb.u"), at(xe, "rb.u"), 1e-2);
+  // on the cushion: the ground carries the weight less the aerodynamic lift at creep speed
+  // (negligible) and the idle thrust's vertical share at the settled pitch (under 1 %)
+  EXPECT_NEAR(eq.value("tk.lift", xe, settle.final_time), base->opt.weight, 0.02 * base->opt.weight);
+  // The equilibrium's modes: no growing oscillation (with T1's film clearance of 0.002 ft the
+  // heave and pitch modes on the cushion grow, docs/landing.md). Real roots of the neutral
+  // position/heading states are at rounding level.
+  const auto modes = easy::modal_analysis(easy::linearize(eq, xe, eq.inputs(), {.time = settle.final_time}));
+  for (const auto& m : modes)
+    if (m.oscillatory) {
+      std::printf("mode %.4g %+.4gj (zeta %.4f): %s\n", m.eigenvalue.real(), m.eigenvalue.imag(), m.damping_ratio,
+                  m.participation.front().state.c_str());
+      EXPECT_LT(m.eigenvalue.real(), 0) << m.participation.front().state;
+    }
+}
+
 // The calm-air summary against tests/examples/jindivik_acls_landing_golden.json (written from
 // a reviewed run at -O1). Tolerances: 0.02 s on event times (event_tol is 1e-8 s, but a
 // different rounding at -O0/-O3 or under sanitizers can change the adaptive step sequence,
@@ -163,7 +213,7 @@ TEST_F(LandingTest, GoldenSummary) {
 
 TEST(JindivikAclsLanding, SteeperApproachTouchesDownHarder) {
   auto gentle = prepare(5.0, 0.0), steep = prepare(11.0, 0.0);
-  gentle.opt.t_max = steep.opt.t_max = 20;  // touchdown and the first seconds of slide-out
+  gentle.opt.t_max = steep.opt.t_max = 20;  // touchdown (8-17 s) and the first seconds of slide-out
   const auto a = landing::run_landing(gentle.sys, gentle.data, gentle.opt, gentle.fp).summary;
   const auto b = landing::run_landing(steep.sys, steep.data, steep.opt, steep.fp).summary;
   std::printf("sink 5 ft/s: touchdown sink %.3f ft/s, peak nz %.3f g; sink 11 ft/s: %.3f ft/s, %.3f g\n",
