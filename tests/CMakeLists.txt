@@ -23,6 +23,13 @@ target_precompile_headers(easy_test_pch PRIVATE
 
 file(GLOB_RECURSE easy_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER easy_test_sources EXCLUDE REGEX "/(compile_fail|consumer|fuzz)/")
+# The example tests (tests/examples/) run whole example models (the Jindivik ACLS landing, the
+# air supply) built from components that their own unit tests already run under the sanitizers;
+# instrumented at -O0 they cost minutes each (the landing test took 151 s to run alone, 2026-12-17)
+# and the whole .ci/run has a 45-minute budget, so they run in the ordinary build only.
+if(EASY_SANITIZE)
+  list(FILTER easy_test_sources EXCLUDE REGEX "/tests/examples/")
+endif()
 foreach(source IN LISTS easy_test_sources)
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${source})
   string(REGEX REPLACE "\\.cpp$" "" rel_noext ${rel})
