@@ -66,6 +66,36 @@ struct explained {
   params p_;
 };
 
+/// A component whose parameters include plain structs (listed as braced field values).
+struct valve_geometry {
+  double diameter = 0.5;
+  std::array<double, 2> lift{0.1, 0.2};
+  fan_mode mode = fan_mode::stat;
+};
+struct geometry {
+  double length = 1.5;
+  valve_geometry valve{};
+};
+template <class T = double>
+struct nested {
+  static constexpr easy::component_info info{"nested", ""};
+  static constexpr easy::input<"u", "any"> u{};
+  static constexpr easy::output<"y", "any"> y{};
+  static constexpr easy::port_list ports{u, y};
+  struct params {
+    geometry shape{};
+    T gain = 2;
+  };
+  static constexpr easy::parameter_table<2> parameter_info{{{"shape", "table"}, {"gain", "-"}}};
+  explicit nested(const params& p = {}) : p_(p) {}
+  const params& parameters() const { return p_; }
+  template <class Ctx>
+  void outputs(Ctx& c) const {
+    c[y] = p_.gain * c[u];
+  }
+  params p_;
+};
+
 }  // namespace listing_test
 
 namespace {
@@ -117,6 +147,16 @@ TEST(ParameterListing, OneComponentTruncatedListsAndNoMeanings) {
             "  segments   2 entries               table\n"
             "  t_on       0.1                     s\n");
   EXPECT_EQ(std::stod("0.3333333333333333"), 1.0 / 3.0);
+}
+
+TEST(ParameterListing, PlainStructsAsBracedFieldValues) {
+  std::ostringstream os;
+  easy::write_parameter_listing(os, listing_test::nested<double>(), "n");
+  EXPECT_EQ(os.str(),
+            "n: nested\n"
+            "  parameter  value                        unit\n"
+            "  shape      {1.5, {0.5, [0.1, 0.2], 1}}  table\n"
+            "  gain       2                            -\n");
 }
 
 TEST(ParameterListing, ListsTheValuesOfADualScalarSystem) {

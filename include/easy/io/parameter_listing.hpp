@@ -21,8 +21,10 @@
 /// Values: numbers (double or the model's scalar) in the shortest form that reads back exactly
 /// (easy::detail::format_number), integers and codes (enumerations) as whole numbers, a list of
 /// numbers (std::vector, std::array) as "[1, 2, 3]" (at most `max_values` of them, then
-/// "... (N values)"), a table (anything with `values()`) as "table of N values", a list of
-/// other things as "N entries", anything else as "-". Nothing here runs during a simulation.
+/// "... (N values)"), a table (anything with `values()`) as "table of N values", a plain struct
+/// of parameters (an aggregate: a planform, a valve) as its field values in braces, "{1.5, 2}",
+/// a list of other things as "N entries", anything else as "-". Nothing here runs during a
+/// simulation.
 
 #include <algorithm>
 #include <cstddef>
@@ -74,6 +76,11 @@ concept list_like = requires(const F& f) {
 template <class F>
 concept table_like = requires(const F& f) { std::size(f.values()); };
 
+/// A plain struct of parameters (a planform, a valve): listed as its field values in braces.
+template <class F>
+concept record_like = std::is_class_v<F> && std::is_aggregate_v<F> && !list_like<F> && !table_like<F> &&
+                      field_count<F> > 0;
+
 template <class F>
 std::string value_text(const F& v, std::size_t max_values) {
   if constexpr (std::is_convertible_v<const F&, std::string_view>) {
@@ -102,6 +109,13 @@ std::string value_text(const F& v, std::size_t max_values) {
     }
   } else if constexpr (table_like<F>) {
     return "table of " + std::to_string(std::size(v.values())) + " values";
+  } else if constexpr (record_like<F>) {
+    std::string s = "{";
+    for_each_field(v, [&](auto idx, const auto& field) {
+      if (idx() > 0) s += ", ";
+      s += value_text(field, max_values);
+    });
+    return s + "}";
   } else {
     return "-";
   }
