@@ -33,10 +33,20 @@ double load(system& sys, const nlohmann::json& d) {
   sys.set_params<"supply_right">({.c1 = -w0 / shut, .c2 = w0});
   easy::air_bags<>::params p;
   const double half = 0.5 * v("attachment_span", "ft");
-  p.ic = {{.section = {.length = v("membrane_length", "ft"), .outer_y = half, .outer_z = 0, .inner_y = -half,
-                       .inner_z = 0, .name = "bag"},
-           .depth_points = 16, .max_compression = v("max_compression", "-"), .friction_points = 9,
-           .max_friction = v("max_friction", "-")}};
+  // Built in steps, not as one nested aggregate: GCC 12 at -O3 then warns (falsely) that the
+  // section's name may be used uninitialized.
+  easy::air_bag_element_type bag_type;
+  bag_type.section.length = v("membrane_length", "ft");
+  bag_type.section.outer_y = half;
+  bag_type.section.outer_z = 0;
+  bag_type.section.inner_y = -half;
+  bag_type.section.inner_z = 0;
+  bag_type.section.name = "bag";
+  bag_type.depth_points = 16;
+  bag_type.max_compression = v("max_compression", "-");
+  bag_type.friction_points = 9;
+  bag_type.max_friction = v("max_friction", "-");
+  p.ic = {bag_type};
   const int n = static_cast<int>(v("bag_elements", "-"));
   const double length = v("bag_length", "ft"), width = length / n;
   const easy::trunk_perforation vents{.s_begin = v("vent_begin", "ft"), .s_end = v("vent_end", "ft"),
