@@ -94,18 +94,20 @@ double load(ts_system& sys, const nlohmann::json& d) {
 easy::time_history drop_history(const std::string& data_path, double sink_ftps, double t_end) {
   ts_system sys;
   const double weight = load(sys, easy::read_json_file(data_path));
-  // Initial guess: the TK example's equilibrium pressures, and the height where the lift at
-  // them first reaches the weight (a downward scan in 0.01 ft steps from the free trunk).
+  // Initial guess: the TK example's equilibrium pressures at a height just below touchdown,
+  // settled by a 4 s run (pitch held: the trim holds q = 0) so that the trim starts near it.
+  sys.set_initial("rb.z", -1.75);
   sys.set_initial("ts.pt", 200);
   sys.set_initial("ts.pc", 140);
-  for (double hg = 2.5; hg > 1.2; hg -= 0.01) {
-    sys.set_initial("rb.z", -hg);
-    if (sys.value("ts.lift", sys.initial_state(), 0.0) >= weight) break;
+  const easy::simulation_options settle{.t1 = 4.0, .method = easy::integrator::bdf, .rtol = 1e-6,
+                                        .atol = 1e-8, .print_interval = 1.0, .record = {"rb.h"}};
+  sys.set_initial_state(easy::simulate<easy::with_stiff>(sys, settle).final_state);
+  if (std::getenv("ACLS_TS_DEBUG") != nullptr) {
+    const auto xs = sys.initial_state();
+    std::fprintf(stderr, "ts_drop: settled h = %.4f ft, p_t %.2f, p_c %.2f psfg, n %.4f\n",
+                 sys.value("rb.h", xs, 0.0), sys.value("ts.pt", xs, 0.0),
+                 sys.value("ts.pc", xs, 0.0), sys.value("ts.lift", xs, 0.0) / weight);
   }
-  if (std::getenv("ACLS_TS_DEBUG") != nullptr)
-    std::fprintf(stderr, "ts_drop: trim guess h = %.3f ft, lift %.1f lb, weight %.1f lb\n",
-                 -sys.initial_state()[sys.state_index("rb.z")],
-                 sys.value("ts.lift", sys.initial_state(), 0.0), weight);
   easy::trim_spec spec;
   spec.unsteady("rb.z").hold("rb.w", 0.0).hold("rb.q", 0.0);
   const auto trimmed = easy::trim(sys, spec, {.tolerance = 1e-9});
@@ -116,9 +118,10 @@ easy::time_history drop_history(const std::string& data_path, double sink_ftps, 
   x0[sys.state_index("rb.z")] = -(h_eq + 0.1);
   x0[sys.state_index("rb.w")] = sink_ftps;
   sys.set_initial_state(x0);
-  const auto run = easy::simulate<easy::with_stiff>(
-      sys, {.t1 = t_end, .method = easy::integrator::bdf, .rtol = 1e-6, .atol = 1e-8,
-            .print_interval = 0.002, .record = {"rb.h", "ts.lift"}});
+  const easy::simulation_options drop{.t1 = t_end, .method = easy::integrator::bdf, .rtol = 1e-6,
+                                      .atol = 1e-8, .print_interval = 0.002,
+                                      .record = {"rb.h", "ts.lift"}};
+  const auto run = easy::simulate<easy::with_stiff>(sys, drop);
   const auto& h = run.history;
   easy::time_history out({"h", "n"}, {"ft", "g"});
   out.reserve(h.rows());

@@ -193,14 +193,15 @@ class trunk_elastic {
        {"monitor", "table"}}};
 
   explicit trunk_elastic(const params& p = {})
-      : p_(p), ring_(info, p.elements, p.types.size(), p.closure_tolerance), ground_(p.ground),
-        ic_(checked_elastic(p.elastic)) {
+      : p_(p), ring_(info, p.elements, p.types.size(), p.closure_tolerance), ground_(p.ground) {
+    require(info, !p.elastic.empty() && p.elastic.size() <= 6, "elastic", p.elastic.size(),
+            "an elastic trunk needs one to six ELAS element types");
     require(info, !p.types.empty() && p.types.size() <= 6, "types", p.types.size(),
             "a trunk needs one to six section types");
     for (std::size_t i = 0; i < p.types.size(); ++i) {
       const auto& t = p.types[i];
       const std::string nm = "types[" + std::to_string(i) + "]";
-      require(info, t.elastic >= 0 && static_cast<std::size_t>(t.elastic) < ic_.size(),
+      require(info, t.elastic >= 0 && static_cast<std::size_t>(t.elastic) < p.elastic.size(),
               nm + ".elastic", t.elastic, "a section type must index one of the ELAS types");
       require(info, std::isfinite(t.jet_area) && t.jet_area >= 0, nm + ".jet_area", t.jet_area,
               "the jet area per foot must not be negative");
@@ -252,11 +253,12 @@ class trunk_elastic {
               "monitor[" + std::to_string(k) + "]", j, "a monitored element must index an element");
       slot_[static_cast<std::size_t>(j)] = static_cast<int>(k);
     }
+    ic_.emplace(p.elastic);  // ELAS last: the cheap checks first
   }
   [[nodiscard]] const params& parameters() const { return p_; }
   [[nodiscard]] const detail::cushion::periphery& periphery() const { return ring_; }
   /// The ELAS arrays built from params.elastic.
-  [[nodiscard]] const trunk_elastic_tables& elastic_tables() const { return ic_; }
+  [[nodiscard]] const trunk_elastic_tables& elastic_tables() const { return *ic_; }
 
   template <class Ctx>
   void outputs(Ctx& c) const {
@@ -281,7 +283,7 @@ class trunk_elastic {
     for (std::size_t j = 0; j < ring_.size(); ++j) {
       const auto& e = ring_[j];
       const auto& type = p_.types[static_cast<std::size_t>(e.type)];
-      const auto& table = ic_[static_cast<std::size_t>(type.elastic)];
+      const auto& table = (*ic_)[static_cast<std::size_t>(type.elastic)];
       const auto lh = dc::height_of(m, e.x, e.y, e.attach_z, ground_);
       const auto s = table.at(lh.h, p_look);
       // ∂A_x/∂h and ∂A_x/∂p_t: the same look-up on a two-direction dual (values only).
@@ -373,12 +375,6 @@ class trunk_elastic {
   }
 
  private:
-  static trunk_elastic_tables checked_elastic(const std::vector<trunk_elastic_type>& types) {
-    require(info, !types.empty() && types.size() <= 6, "elastic", types.size(),
-            "an elastic trunk needs one to six ELAS element types");
-    return trunk_elastic_tables(types);
-  }
-
   static T sqrt_of(const T& v) {
     using std::sqrt;
     return sqrt(v);
@@ -433,7 +429,7 @@ class trunk_elastic {
   params p_;
   detail::cushion::periphery ring_;
   terrain_profile<double> ground_;
-  trunk_elastic_tables ic_;
+  std::optional<trunk_elastic_tables> ic_;
   std::optional<table1d> relief_, damping_;
   std::vector<char> pillow_;
   std::vector<int> slot_;
