@@ -10,3 +10,10 @@ target_include_directories(jindivik_acls_landing PRIVATE ${PROJECT_SOURCE_DIR}/e
 target_compile_definitions(jindivik_acls_landing PRIVATE
   JINDIVIK_DATA="${PROJECT_SOURCE_DIR}/examples/jindivik_flight/data/jindivik.json"
   JINDIVIK_ACLS_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/jindivik_acls.json")
+# The slide-out's modes (docs/landing.md): a diagnostic driver, not built by default.
+add_executable(jindivik_slide_out_modes EXCLUDE_FROM_ALL slide_out_modes.cpp)
+target_link_libraries(jindivik_slide_out_modes PRIVATE easy_internal nlohmann_json::nlohmann_json)
+target_include_directories(jindivik_slide_out_modes PRIVATE ${PROJECT_SOURCE_DIR}/examples/jindivik_flight)
+target_compile_definitions(jindivik_slide_out_modes PRIVATE
+  JINDIVIK_DATA="${PROJECT_SOURCE_DIR}/examples/jindivik_flight/data/jindivik.json"
+  JINDIVIK_ACLS_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/jindivik_acls.json")
