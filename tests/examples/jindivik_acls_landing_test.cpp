@@ -154,10 +154,12 @@ TEST_F(LandingTest, SettledStateIsTheStaticEquilibrium) {
   std::printf("settled: z %.5f ft, pit %.5f deg, pt %.4f psfg, pc %.4f psfg, u %.5f ft/s; trim: %.5f, %.5f, %.4f, %.4f, %.5f\n",
               at(xs, "rb.z"), at(xs, "rb.pit"), at(xs, "tk.pt"), at(xs, "tk.pc"), at(xs, "rb.u"), at(xe, "rb.z"),
               at(xe, "rb.pit"), at(xe, "tk.pt"), at(xe, "tk.pc"), at(xe, "rb.u"));
-  // The slowest oscillatory mode on the cushion (pitch, about 12-20 rad/s at a damping ratio of
-  // about 0.02, time constant under 4 s) has decayed by e^-4 in 15 s from an amplitude of a few
-  // hundredths of a degree at the stop: the remainder is below 1 mm of height, 0.01 deg and
-  // 0.05 psf (the trim itself converges to 1e-7).
+  // The slowest oscillatory mode on the cushion is the pitch mode: at speed (110 ft/s) about
+  // -0.39 +/- 19.9j 1/s (time constant 2.6 s), so the touchdown transient has died out during
+  // the 47 s slide-out; at the creep it is -0.058 +/- 16.9j (17 s), and what remains of it after
+  // the 15 s settle was measured at 0.0009 deg (-O1 and ASan -O0 alike). The pressures and the
+  // creep speed settle with time constants under 0.3 s. Tolerances: 1 mm of height, 0.01 deg,
+  // 0.05 psf, 0.01 ft/s (the trim itself converges to 1e-7).
   EXPECT_NEAR(at(xs, "rb.z"), at(xe, "rb.z"), 1e-3);
   EXPECT_NEAR(at(xs, "rb.pit"), at(xe, "rb.pit"), 1e-2);
   EXPECT_NEAR(at(xs, "tk.pt"), at(xe, "tk.pt"), 5e-2);
