@@ -32,16 +32,17 @@
 
 namespace easy::foster_miller {
 
-/// Σ c_k x^k by Horner's rule (c_0 first); 0 for an empty polynomial.
-template <class T>
-T polynomial(const std::vector<double>& c, const T& x) {
+/// Σ c_k x^k by Horner's rule (c_0 first; any contiguous container of double); 0 for an
+/// empty polynomial.
+template <class C, class T>
+T polynomial(const C& c, const T& x) {
   T s = T(0);
   for (std::size_t k = c.size(); k-- > 0;) s = s * x + c[k];
   return s;
 }
 /// d/dx Σ c_k x^k.
-template <class T>
-T polynomial_slope(const std::vector<double>& c, const T& x) {
+template <class C, class T>
+T polynomial_slope(const C& c, const T& x) {
   T s = T(0);
   for (std::size_t k = c.size(); k-- > 1;) s = s * x + static_cast<double>(k) * c[k];
   return s;

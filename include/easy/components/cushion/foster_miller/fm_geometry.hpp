@@ -30,6 +30,7 @@
 /// (the seed's DVCHP is the cushion one); the component's STEQU carries both into the pressure
 /// equations (TK drops this term: its sections are tabulated, FM's side height is explicit).
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -50,8 +51,8 @@ template <class T>
 struct side_height {
   T height, slope;
 };
-template <class T>
-side_height<T> hycurv(const std::vector<double>& c, const T& lambda) {
+template <class C, class T>
+side_height<T> hycurv(const C& c, const T& lambda) {
   const T l = clamp(lambda, T(0), T(1));
   const bool inside = value_of(lambda) > 0 && value_of(lambda) < 1;
   return {polynomial(c, l), inside ? polynomial_slope(c, l) : T(0)};
@@ -88,7 +89,8 @@ section<T> trunk_section(double r, const T& c, const T& h) {
 
 /// The section model's data: side and end circles, HYCURV, and the fixed volumes.
 struct trunk_shape {
-  std::vector<double> side_height{1.1};  ///< HYCURV h_k: H(λ) = Σ h_k λ^k [ft]
+  /// HYCURV h_0..h_5: H(λ) = Σ h_k λ^k [ft] (a fixed array: no allocation in the defaults)
+  std::array<double, 6> side_height{1.1, 0, 0, 0, 0, 0};
   double side_radius = 0.8;              ///< R of the side segments [ft]
   double end_radius = 0.8;               ///< R of the end segments [ft]
   double end_center_depth = 0.3;         ///< c of the frozen end segments [ft]
@@ -124,7 +126,9 @@ inline void check_planform(const component_info& who, const planform& p) {
 }
 
 inline void check_trunk_shape(const component_info& who, const trunk_shape& s) {
-  check_fan_polynomial(who, "shape.side_height", s.side_height);
+  for (std::size_t k = 0; k < s.side_height.size(); ++k)
+    require(who, std::isfinite(s.side_height[k]), "shape.side_height[" + std::to_string(k) + "]",
+            s.side_height[k], "the HYCURV coefficients must be finite");
   require(who, std::isfinite(s.side_radius) && s.side_radius > 0, "shape.side_radius", s.side_radius,
           "the side circle's radius must be positive");
   require(who, std::isfinite(s.end_radius) && s.end_radius > 0, "shape.end_radius", s.end_radius,
