@@ -29,6 +29,12 @@ using fan_model = easy::model<
     easy::connect<"pt_abs.fo", "fan.p3">,
     easy::connect<"fan.w3", "tk.w_fan">, easy::connect<"fan.t3", "tk.t_fan">>;
 
+// Drive air 20 lb/min at 600 R. With this trunk (frozen circles, 1 in² of jets per ft) the fan
+// holds the vehicle on its cushion with the trunk just clear of the ground (a daylight gap of
+// ~1e-3 ft: the gap sets the leak the fan supplies; with 12 lb/min the trim lands exactly at
+// touchdown), so the lift is the cushion's, p_c A_c.
+constexpr double w_drive = 20.0;
+
 TEST(TrunkInelasticFan, FanFedTrunkReachesTheStaticEquilibrium) {
   easy::system<fan_model> sys;
   sys.set_params<"rb">({.yyi = 1500});
@@ -55,22 +61,24 @@ TEST(TrunkInelasticFan, FanFedTrunkReachesTheStaticEquilibrium) {
   ASSERT_GT(w3, 1.0);
   // The turbine passes the drive air: P1 steady. Tolerance 1e-8 of the flows: trim's residual
   // 1e-10 on the scaled derivatives.
-  EXPECT_NEAR(v("fan.wt"), 20.0, 1e-8 * w3);
+  EXPECT_NEAR(v("fan.wt"), w_drive, 1e-8 * w3);
   // Fan flow = trunk outflow = total leakage; the jets feed the cushion leak.
   EXPECT_NEAR(w3, v("tk.w_jet") + v("tk.w_perf") + v("tk.w_relief"), 1e-8 * w3);
   EXPECT_NEAR(v("tk.w_jet"), v("tk.w_leak"), 1e-8 * w3);
   EXPECT_NEAR(w3, v("tk.w_leak") + v("tk.w_perf") + v("tk.w_relief"), 1e-8 * w3);
   // The entrained ambient air makes up the rest of the delivery (W3 > WICAL: the fan pumps).
-  EXPECT_NEAR(v("fan.w2"), w3 - 20.0, 1e-8 * w3);
+  EXPECT_NEAR(v("fan.w2"), w3 - w_drive, 1e-8 * w3);
   // Lift = weight = p_c A_c + p_t A_fp (1e-6: trim's residual on the heave acceleration).
   EXPECT_NEAR(v("tk.lift"), trunk_test::weight, 1e-6 * trunk_test::weight);
   EXPECT_NEAR(v("tk.lift"), v("tk.pc") * v("tk.a_c") + v("tk.pt") * v("tk.a_fp"), 1e-9 * trunk_test::weight);
   EXPECT_GT(v("tk.pt"), v("tk.pc"));
   EXPECT_GT(v("tk.pc"), 0.0);
+  EXPECT_GT(v("rb.h"), 2.1);  // free trunk: touchdown at h = 1 ft attachment + 1.1 ft depth
+  EXPECT_LT(v("rb.h"), 2.11);
   // The fan's exit pressure is the trunk's absolute pressure, and the chambers take its exit
   // temperature, the flow-weighted mix (0.81·T1·WICAL + W2·T2)/W3 (FT's law).
   EXPECT_NEAR(v("pt_abs.fo"), v("tk.pt_abs"), 1e-12);
-  const double t3 = (0.81 * 600.0 * 20.0 + v("fan.w2") * 518.67) / w3;
+  const double t3 = (0.81 * 600.0 * w_drive + v("fan.w2") * 518.67) / w3;
   EXPECT_NEAR(v("tk.tt"), t3, 1e-9 * t3);
   EXPECT_NEAR(v("tk.tc"), t3, 1e-9 * t3);
 }
