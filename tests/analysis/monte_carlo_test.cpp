@@ -281,6 +281,39 @@ TEST(MonteCarlo, ProgressReachesItsSinkAndEndsAtTheTotal) {
 }
 
 namespace {
+/// Runs of different lengths: run i simulates 0.5 + 0.25 i seconds of the lag's step response.
+struct run_of_length {
+  std::vector<double> operator()(monte_carlo_test::sys_t& sys, easy::monte_carlo_run& run) const {
+    auto r = easy::simulate(sys, {.t1 = 0.5 + 0.25 * static_cast<double>(run.index()),
+                                  .method = easy::integrator::rk4, .dt = 0.01, .print_interval = 0.05,
+                                  .record = {"lag.fo"}});
+    if (run.wants_history()) run.keep(r.history);
+    return {r.history.final("lag.fo")};
+  }
+};
+}  // namespace
+
+TEST(MonteCarlo, EnvelopeSpansTheLongestRunAndLeavesEndedRunsOut) {
+  auto spec = easy::monte_carlo_spec{.seed = 3, .runs = 3, .outputs = {"y"}, .keep_histories = {0, 1, 2},
+                                     .threads = 1, .progress = {}};
+  const auto r = easy::monte_carlo(prototype(), spec, run_of_length{});
+  const auto h = easy::envelope_history(r, "lag.fo");
+  ASSERT_EQ(h.names(), (std::vector<std::string>{"envelope min", "envelope max", "run 0", "run 1", "run 2"}));
+  EXPECT_NEAR(h.time().back(), 1.0, 1e-12);  // the longest run's end
+  const double gain = 1, tc = 0.5;  // prototype(): y = gain (1 - exp(-t / tc)) for a unit step
+  for (std::size_t k = 0; k < h.rows(); ++k) {
+    const double t = h.time()[k];
+    const double y = gain * (1 - std::exp(-t / tc));
+    // rk4 at 0.01 s on a 0.5 s lag: error ~1e-9; the same step response in every run
+    EXPECT_NEAR(h.at(k, "envelope max"), y, 1e-8) << t;
+    EXPECT_NEAR(h.at(k, "envelope min"), y, 1e-8) << t;
+    EXPECT_EQ(std::isnan(h.at(k, "run 0")), t > 0.5 + 1e-12) << t;
+    EXPECT_EQ(std::isnan(h.at(k, "run 1")), t > 0.75 + 1e-12) << t;
+    EXPECT_FALSE(std::isnan(h.at(k, "run 2"))) << t;
+  }
+}
+
+namespace {
 std::size_t plain_calls = 0;  // only this test's plain-function sink writes it
 void count_plain(const easy::monte_carlo_progress&) { ++plain_calls; }
 }  // namespace

@@ -681,14 +681,23 @@ inline void scatter_png(const monte_carlo_result& r, const std::string& x, const
   plot_png(h, o);
 }
 
-/// The kept histories of one signal, each run a line, and their pointwise envelope (min and max
-/// over the runs, on the first kept run's print times, the others interpolated linearly).
-inline void envelope_png(const monte_carlo_result& r, const std::string& signal, plot_options o) {
+/// The kept histories of one signal as columns "envelope min", "envelope max", "run <i>"...: the
+/// pointwise min and max over the runs, on the longest kept run's print times, the others
+/// interpolated linearly; a run that has already ended (runs differ in length when a terminal
+/// event stops them) is left out of the envelope there and its column is NaN.
+inline time_history envelope_history(const monte_carlo_result& r, const std::string& signal) {
   std::vector<const run_record*> kept;
   for (const auto& run : r.runs)
     if (run.history && run.history->has(signal)) kept.push_back(&run);
-  if (kept.empty()) throw simulation_error("easy::envelope_png: no kept history records '" + signal + "'");
-  const auto& first = *kept.front()->history;
+  if (kept.empty()) throw simulation_error("easy::envelope: no kept history records '" + signal + "'");
+  // Runs may differ in length (a terminal event): the grid is the longest run's print times,
+  // and a run that has ended is left out of the envelope there (and not drawn).
+  const run_record* longest = kept.front();
+  for (const auto* k : kept)
+    if (k->history->time().back() - k->history->time().front() >
+        longest->history->time().back() - longest->history->time().front())
+      longest = k;
+  const auto& first = *longest->history;
   const std::string unit = first.units()[first.column_index(signal)];
   std::vector<std::string> names{"envelope min", "envelope max"};
   for (const auto* k : kept) names.push_back("run " + std::to_string(k->index));
@@ -697,7 +706,12 @@ inline void envelope_png(const monte_carlo_result& r, const std::string& signal,
   for (double tk : first.time()) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (std::size_t j = 0; j < kept.size(); ++j) {
-      const double v = kept[j]->history->value_at(tk, signal);
+      const auto& hj = *kept[j]->history;
+      if (tk < hj.time().front() || tk > hj.time().back()) {
+        row[j + 2] = std::numeric_limits<double>::quiet_NaN();  // gnuplot: no point
+        continue;
+      }
+      const double v = hj.value_at(tk, signal);
       row[j + 2] = v;
       lo = std::min(lo, v);
       hi = std::max(hi, v);
@@ -706,7 +720,16 @@ inline void envelope_png(const monte_carlo_result& r, const std::string& signal,
     row[1] = hi;
     h.append(tk, row);
   }
-  if (o.title.empty()) o.title = signal + ": " + std::to_string(kept.size()) + " runs and their envelope";
+  return h;
+}
+
+/// The kept histories of one signal, each run a line, and their envelope (envelope_history).
+inline void envelope_png(const monte_carlo_result& r, const std::string& signal, plot_options o) {
+  const time_history h = envelope_history(r, signal);
+  const std::size_t runs = h.columns() - 2;
+  const std::string unit = h.units().front();
+  const auto& names = h.names();
+  if (o.title.empty()) o.title = signal + ": " + std::to_string(runs) + " runs and their envelope";
   o.series = names;
   o.panels.clear();
   o.ylabel = signal + " [" + unit + "]";

@@ -1,0 +1,117 @@
+// 1,000 dispersed Jindivik ACLS landings (issue 15): the landing of examples/jindivik_acls_landing
+// (trimmed approach, flare, touchdown on the air cushion, slide-out, stop) with a new turbulence
+// realisation and dispersed weight, approach speed, sink rate, headwind, turbulence intensity and
+// trunk jet discharge coefficient per run, on all cores (easy::monte_carlo).
+//
+// The dispersions are illustrations, not a certified set (each a stated assumption):
+//   weight          normal 3,197 lb (the data file's), sd 150 lb, truncated to 2,600 .. 3,600 lb
+//   approach speed  normal 210 ft/s, sd 6 ft/s (about 3.5 kt: speed-hold scatter), 190 .. 230
+//   sink rate       normal 8 ft/s, sd 1.5 ft/s, truncated to 3 .. 13 ft/s
+//   headwind        uniform 0 .. 25 kt at 50 ft
+//   turbulence W20  uniform 0 .. 15 kt (calm to light, MIL-F-8785C), new seeds every run
+//   trunk cd_jet    normal about the data file's value, sd 5 % (jet-hole discharge scatter)
+// Writes landing_dispersion.csv (one row per run: the draws and the results), the summary on
+// stdout, landing_dispersion_nz.png (histogram of the peak load factor), _scatter.png (peak load
+// factor against touchdown sink rate), _height.png (the first runs' height and their envelope).
+// Usage: landing_dispersion [runs = 1000] [threads = all cores]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "easy/analysis/monte_carlo.hpp"
+#include "landing_setup.hpp"
+
+namespace {
+
+double truncated(double mean, double sd, double lo, double hi, double z) {
+  return std::clamp(mean + sd * z, lo, hi);
+}
+
+/// One landing with the run's draws. The draws are free numbers of the run's own stream
+/// (monte_carlo_run::normal, uniform), because weight, speeds and wind are options of the run
+/// (they change the trim), not parameters of the model.
+struct run_landing_with_draws {
+  const landing::landing_data& data;
+  double cd_jet_nominal;
+
+  std::vector<double> operator()(landing::landing_system& sys, easy::monte_carlo_run& run) const {
+    auto o = data.run;
+    o.weight = truncated(o.weight, 150, 2600, 3600, run.normal(0));
+    o.approach_speed = truncated(o.approach_speed, 6, 190, 230, run.normal(1));
+    o.sink_rate = truncated(o.sink_rate, 1.5, 3, 13, run.normal(2));
+    o.wind = 25 * run.uniform(0);
+    o.turbulence = 15 * run.uniform(1);
+    o.seed = 1 + static_cast<int>(run.uniform(2) * 1e6);
+    const double cd_jet = cd_jet_nominal * (1 + 0.05 * run.normal(3));
+    landing::configure(sys, data, o);
+    sys.set_parameter("tk.cd_jet", cd_jet);
+    const auto fp = landing::trim_approach(sys, data, o);
+    const auto r = landing::run_landing(sys, data, o, fp, 0.05);
+    const auto& s = r.summary;
+    if (run.wants_history()) run.keep(r.sim.history);
+    return {o.weight,
+            o.approach_speed,
+            o.sink_rate,
+            o.wind,
+            o.turbulence,
+            cd_jet,
+            s.touchdown_sink_rate,
+            s.touchdown_pitch,
+            s.peak_load_factor,
+            s.peak_trunk_pressure,
+            s.peak_cushion_pressure,
+            s.slide_out_distance,
+            s.stopping_distance,
+            s.pitch_max,
+            static_cast<double>(s.exceedances.size())};
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  const std::size_t runs = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 1000;
+  const auto threads = static_cast<unsigned>(argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 0);
+  const auto data = landing::read_data(JINDIVIK_DATA, JINDIVIK_ACLS_DATA);
+  landing::landing_system proto;
+  landing::configure(proto, data, data.run);
+  const double cd_jet = proto.parameter("tk.cd_jet");
+
+  easy::monte_carlo_spec spec{
+      .seed = 2027,
+      .runs = runs,
+      .outputs = {"weight", "approach_speed", "sink_rate", "wind", "w20", "cd_jet", "td_sink_rate",
+                  "td_pitch", "nz_peak", "pt_peak", "pc_peak", "slide_out", "stopping_distance", "pitch_max",
+                  "exceedances"},
+      .threads = threads};
+  for (std::size_t i = 0; i < std::min<std::size_t>(runs, 10); ++i) spec.keep_histories.push_back(i);
+  const auto start = std::chrono::steady_clock::now();
+  const auto result = easy::monte_carlo(proto, spec, run_landing_with_draws{data, cd_jet});
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%zu landings on %u threads in %.1f s wall: %.0f landings per hour\n\n", runs,
+              easy::detail::thread_count(threads), seconds, static_cast<double>(runs) / seconds * 3600);
+  std::printf("%s", result.summary_text().c_str());
+
+  const auto nz = result.summary("nz_peak");
+  std::printf("\npeak load factor: mean %.3f g, 99th percentile %.3f g, worst %.3f g (run %zu)\n", nz.mean,
+              nz.percentile(99), nz.max, nz.max_run);
+  result.write_csv("landing_dispersion.csv");
+  easy::histogram_png(result, "nz_peak", {.path = "landing_dispersion_nz.png",
+                                          .title = "Peak load factor after touchdown, " + std::to_string(runs) +
+                                                   " landings"});
+  easy::scatter_png(result, "td_sink_rate", "nz_peak",
+                    {.path = "landing_dispersion_scatter.png",
+                     .title = "Peak load factor [g] against touchdown sink rate [ft/s]"});
+  easy::envelope_png(result, "rb.h", {.path = "landing_dispersion_height.png",
+                                      .title = "Height, runs 0-9 and their envelope"});
+  std::printf("wrote landing_dispersion.csv, landing_dispersion_nz.png, _scatter.png, _height.png\n");
+  return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "landing_dispersion: %s\n", e.what());
+  return 1;
+}
