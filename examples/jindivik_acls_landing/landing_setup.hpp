@@ -71,6 +71,19 @@ inline double number(const nlohmann::json& data, const std::string& section, con
   if (e.value("unit", unit) != unit) throw easy::data_error(where + " must be in " + unit);
   return easy::json_number(e, "value", where);
 }
+/// Scales the rigid body's moments and product of inertia by `scale` in one set_params, so that
+/// the body checks its triangle inequality on the scaled set: scaling them one at a time checks
+/// half-scaled sets, which a lighter weight can make impossible (ZZI > XXI + YYI).
+template <class System>
+void scale_inertias(System& sys, double scale) {
+  auto rb = sys.template params<"rb">();
+  rb.xxi *= scale;
+  rb.yyi *= scale;
+  rb.zzi *= scale;
+  rb.xzi *= scale;
+  sys.template set_params<"rb">(rb);
+}
+
 inline easy::table1d table1d(const nlohmann::json& data, const std::string& name) {
   const std::string where = "jindivik_acls data: tables." + name;
   try {
@@ -208,7 +221,7 @@ inline void configure(landing_system& sys, const landing_data& d, const run_opti
   const double mass = o.weight / g0, scale = mass / sys.parameter("ol.mass");
   sys.set_parameter("ol.mass", mass);
   sys.set_parameter("dl.mass", mass);
-  for (const char* n : {"rb.xxi", "rb.yyi", "rb.zzi", "rb.xzi"}) sys.set_parameter(n, sys.parameter(n) * scale);
+  detail::scale_inertias(sys, scale);
   sys.set_parameter("shear.w_ref", std::abs(o.wind) * knot);
   sys.set_parameter("shear.wind_from", o.wind >= 0 ? 0.0 : 180.0);
   sys.set_parameter("gust.w20", o.turbulence * knot);
@@ -246,7 +259,7 @@ inline jindivik::flight_point trim_approach(landing_system& sys, const landing_d
   const double mass = o.weight / g0, scale = mass / air.parameter("ol.mass");
   air.set_parameter("ol.mass", mass);
   air.set_parameter("dl.mass", mass);
-  for (const char* n : {"rb.xxi", "rb.yyi", "rb.zzi", "rb.xzi"}) air.set_parameter(n, air.parameter(n) * scale);
+  detail::scale_inertias(air, scale);
   const double gamma = -std::asin(o.sink_rate / o.approach_speed) * easy::deg_per_rad;
   const auto fp = jindivik::trim_airframe(air, o.approach_speed, o.approach_height, gamma);
   jindivik::set_turbulence(sys, 0);
