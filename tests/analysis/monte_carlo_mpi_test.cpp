@@ -6,6 +6,9 @@
 
 #include <mpi.h>
 
+#include <chrono>
+#include <thread>
+
 #include "monte_carlo_test_model.hpp"
 
 namespace {
@@ -28,6 +31,21 @@ int rank() {
   MPI_Comm_rank(MPI_COMM_WORLD, &r);
   return r;
 }
+
+int ranks() {
+  int s = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &s);
+  return s;
+}
+
+/// run_step, 20 ms slower per run on the last rank (when there are three or more): the other
+/// worker finishes first and asks for work in the next campaign while rank 0 still serves this one.
+struct slow_on_last_rank {
+  std::vector<double> operator()(sys_t& sys, easy::monte_carlo_run& run) const {
+    if (ranks() >= 3 && rank() == ranks() - 1) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    return run_step{}(sys, run);
+  }
+};
 
 void expect_same(const easy::monte_carlo_result& mpi, const easy::monte_carlo_result& threaded) {
   if (rank() != 0) {
@@ -65,6 +83,19 @@ TEST(MonteCarloMpi, TwoThreadsPerRankGiveTheSameResults) {
   const auto proto = prototype();
   const auto threaded = easy::monte_carlo(proto, mixed_spec(40, 3), run_step{});
   expect_same(easy::monte_carlo_mpi(proto, mixed_spec(40, 2), run_step{}, MPI_COMM_WORLD, 3), threaded);
+}
+
+// Regression (CI, 2026-12-18): back-to-back campaigns shared one communicator, and rank 0 took a
+// fast rank's request for the second campaign as that rank's end of the first: it stopped
+// serving with a slow rank's chunk outstanding ("7 runs are missing"), and that chunk arrived
+// in the next campaign ("run 7 twice").
+TEST(MonteCarloMpi, BackToBackCampaignsWithASlowRankKeepTheirRuns) {
+  const auto proto = prototype();
+  const auto threaded = easy::monte_carlo(proto, mixed_spec(12, 1), run_step{});
+  for (int campaign = 0; campaign < 3; ++campaign) {
+    SCOPED_TRACE(campaign);
+    expect_same(easy::monte_carlo_mpi(proto, mixed_spec(12, 1), slow_on_last_rank{}, MPI_COMM_WORLD, 1), threaded);
+  }
 }
 
 TEST(MonteCarloMpi, MoreRanksThanRunsIsFine) {

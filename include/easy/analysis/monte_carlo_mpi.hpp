@@ -19,6 +19,10 @@
 /// does not spin a core; the other ranks wait for their answers the same way, every 50 us).
 /// Only the ranks' main threads call MPI: MPI_THREAD_FUNNELED suffices.
 /// Rank 0 returns the whole result; the other ranks return it without runs. Progress: rank 0.
+/// Each call talks on its own duplicate of `parent` (MPI_Comm_dup, collective): a rank that has
+/// finished one campaign and asks for work in the next cannot be mistaken, by a rank 0 still
+/// serving the first, for a rank that has finished (that mix-up lost and doubled runs between
+/// back-to-back campaigns on a loaded machine).
 
 // The C API only: the MPI-2 C++ bindings (deprecated, removed in MPI-3) stay out.
 #ifndef OMPI_SKIP_MPICXX
@@ -171,13 +175,28 @@ class record_reader {
 inline constexpr int mc_tag_request = 7301;  // worker -> 0: the last chunk's records; "more"
 inline constexpr int mc_tag_assign = 7302;   // 0 -> worker: [begin, end); empty: stop
 
+/// A duplicate of a communicator for one campaign, freed at scope exit.
+class campaign_comm {
+ public:
+  explicit campaign_comm(MPI_Comm parent) { MPI_Comm_dup(parent, &comm_); }
+  campaign_comm(const campaign_comm&) = delete;
+  campaign_comm& operator=(const campaign_comm&) = delete;
+  ~campaign_comm() { MPI_Comm_free(&comm_); }
+  [[nodiscard]] MPI_Comm get() const { return comm_; }
+
+ private:
+  MPI_Comm comm_ = MPI_COMM_NULL;
+};
+
 }  // namespace detail
 
-/// Runs the campaign across the ranks of `comm` (every rank calls it with the same spec).
+/// Runs the campaign across the ranks of `parent` (every rank calls it with the same spec).
 /// chunk: run indices per request (0: runs / (16 ranks), between 1 and 32).
 template <class System, class Fn>
 monte_carlo_result monte_carlo_mpi(const System& prototype, const monte_carlo_spec& spec, Fn&& fn,
-                                   MPI_Comm comm = MPI_COMM_WORLD, std::size_t chunk = 0) {
+                                   MPI_Comm parent = MPI_COMM_WORLD, std::size_t chunk = 0) {
+  const detail::campaign_comm own(parent);
+  const MPI_Comm comm = own.get();
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
