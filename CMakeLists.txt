@@ -8,6 +8,8 @@ option(EASY_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(EASY_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
 option(EASY_SANITIZE "Build tests and examples with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(EASY_WERROR "Treat warnings as errors in tests and examples" ${PROJECT_IS_TOP_LEVEL})
+set(EASY_CHECK_OPTIMIZATION "" CACHE STRING
+    "Optimisation flag for a build that only compile-checks the examples and benchmarks (tools/run-tests.sh: -O1); empty: their own")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED CONFIG COMPONENTS headers)

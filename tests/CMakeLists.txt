@@ -21,6 +21,12 @@ target_precompile_headers(easy_test_pch PRIVATE
   <boost/numeric/odeint/stepper/dense_output_runge_kutta.hpp>
   <boost/numeric/odeint/stepper/generation.hpp>)
 
+# Instantiations the tests share instead of each compiling them (support/care_extern.hpp):
+# linked into the tests that include the extern declarations.
+add_library(easy_test_instances STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/care_instance.cpp)
+target_link_libraries(easy_test_instances PUBLIC easy_internal)
+target_compile_options(easy_test_instances PRIVATE ${EASY_TEST_OPTIMIZATION})
+
 file(GLOB_RECURSE easy_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER easy_test_sources EXCLUDE REGEX "/(compile_fail|consumer|fuzz)/")
 # The example tests (tests/examples/) run whole example models (the Jindivik ACLS landing, the
@@ -38,6 +44,10 @@ foreach(source IN LISTS easy_test_sources)
   set(target "t_${target}")
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE easy_internal GTest::gtest GTest::gtest_main)
+  file(STRINGS ${source} uses_instances REGEX "#include \"care_extern.hpp\"")
+  if(uses_instances)
+    target_link_libraries(${target} PRIVATE easy_test_instances)
+  endif()
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_options(${target} PRIVATE ${EASY_TEST_OPTIMIZATION})
   target_precompile_headers(${target} REUSE_FROM easy_test_pch)

@@ -6,15 +6,17 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
 
-# The test executables build at -O1 (EASY_TEST_OPTIMIZATION), the examples at the Release -O3
-# and the benchmarks at -O2, all with -Werror. -O1 compiles the tests about a third faster
-# (paired compiles, 2026-12-17: rigid_body_2dof_test 19.1 -> 13.1 s, flow_merge_test
-# 21.0 -> 11.6 s, trim_test 43.2 -> 27.5 s) and computes the same numbers: g++ does not
-# reorder floating-point arithmetic without -ffast-math, and x86-64 without -march has no FMA
-# to contract into; the Jindivik flight example (trim, modes, a 50 s turbulent run) writes a
-# byte-identical CSV and report at -O1 and -O3.
+# The test executables build at -O1 (EASY_TEST_OPTIMIZATION), all with -Werror. -O1 compiles the
+# tests about a third faster (paired compiles, 2026-12-17: rigid_body_2dof_test 19.1 -> 13.1 s,
+# flow_merge_test 21.0 -> 11.6 s, trim_test 43.2 -> 27.5 s) and computes the same numbers: g++
+# does not reorder floating-point arithmetic without -ffast-math, and x86-64 without -march has
+# no FMA to contract into; the Jindivik flight example (trim, modes, a 50 s turbulent run)
+# writes a byte-identical CSV and report at -O1 and -O3.
+#
+# The examples and benchmarks are only compile-checked here, at -O1 too (EASY_CHECK_OPTIMIZATION),
+# except the README's landing example, which keeps -O3: the README's first command builds it so.
 echo "== release build: the test suite"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DEASY_TEST_OPTIMIZATION=-O1
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DEASY_TEST_OPTIMIZATION=-O1 -DEASY_CHECK_OPTIMIZATION=-O1
 cmake --build build -j"$jobs" --target easy_tests
 ctest --test-dir build --output-on-failure -j"$jobs"
 

@@ -14,6 +14,7 @@
 #include "easy/components/aircraft/rigid_body_6dof.hpp"
 #include "easy/core/model.hpp"
 #include "easy/core/system.hpp"
+#include "care_extern.hpp"  // one shared solve_care (tests/support)
 
 namespace {
 

@@ -2,6 +2,7 @@
 // integrator), the Lyapunov solver against the Kronecker-product solution, a cross term against
 // the equivalent problem without one, a badly scaled larger problem, and every refusal named.
 #include "easy/analysis/riccati.hpp"
+#include "care_extern.hpp"  // one shared solve_care (tests/support)
 
 #include <gtest/gtest.h>
 

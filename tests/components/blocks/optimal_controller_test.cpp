@@ -17,6 +17,7 @@
 #include "easy/analysis/simulate.hpp"
 #include "easy/core/model.hpp"
 #include "easy/core/system.hpp"
+#include "care_extern.hpp"  // one shared solve_care (tests/support)
 #include "test_components.hpp"
 
 namespace {
