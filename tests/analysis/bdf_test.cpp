@@ -1,7 +1,8 @@
 // easy::bdf (variable-order NDF/BDF, easy/analysis/bdf.hpp): the order of accuracy on a linear
 // problem with an analytic solution, no order reduction on stiff forcing, the dense output,
 // Robertson's problem and the stiff lag against reference solutions, events and print points
-// through easy::simulate, the reuse of Jacobians and factorisations, per-state tolerances.
+// through easy::simulate, the reuse of Jacobians and factorisations, per-state tolerances, and a
+// call compiled for bdf alone (easy::compile_only).
 #include "easy/analysis/bdf.hpp"
 
 #include <gtest/gtest.h>
@@ -261,6 +262,69 @@ TEST(Bdf, RestartsAtATimeEvent) {
   const double a = tau / (1 - tau);
   EXPECT_NEAR(run.final_state[static_cast<Eigen::Index>(sys.state_index("plant.fo"))], 1 - (1 + a) * std::exp(-1.0),
               1e-7);
+}
+
+// A call compiled for bdf alone (easy::compile_only) runs the same driver as with_stiff: the same
+// history, events and counters bit for bit, on the switched lag (a time event) with a state
+// event; it refuses the other methods before it runs, naming the method asked for and the set
+// compiled, and a set of two methods runs both.
+TEST(Bdf, CompileOnlyBdfMatchesWithStiffBitForBit) {
+  const double tc1 = 0.3333, tau = 1e-4;
+  const easy::simulation_options o{
+      .t1 = tc1 + 1, .method = easy::integrator::bdf, .rtol = 1e-8, .atol = 1e-10, .print_interval = 0.05,
+      .events = {{.signal = "plant.fo", .direction = easy::crossing::rising, .level = 0.3}}};
+  auto a_sys = easy_test::make_switched_lag(tc1, tau);
+  auto b_sys = easy_test::make_switched_lag(tc1, tau);
+  const auto a = easy::simulate<easy::with_stiff>(a_sys, o);
+  const auto b = easy::simulate<easy::compile_only<easy::integrator::bdf>>(b_sys, o);
+  static_assert(easy::compile_only<easy::integrator::bdf> == easy::compiled_integrators::only_bdf);
+  ASSERT_EQ(a.events.size(), 2u);  // TC1 and the crossing
+  ASSERT_EQ(b.events.size(), a.events.size());
+  for (std::size_t k = 0; k < a.events.size(); ++k) EXPECT_EQ(b.events[k].time, a.events[k].time);
+  EXPECT_EQ(b.steps, a.steps);
+  EXPECT_EQ(b.jacobian_evaluations, a.jacobian_evaluations);
+  ASSERT_EQ(b.history.rows(), a.history.rows());
+  for (std::size_t r = 0; r < a.history.rows(); ++r) {
+    EXPECT_EQ(b.history.time()[r], a.history.time()[r]);
+    EXPECT_EQ(b.history.column("plant.fo")[r], a.history.column("plant.fo")[r]) << "row " << r;
+    EXPECT_EQ(b.history.column("pneu.fo")[r], a.history.column("pneu.fo")[r]) << "row " << r;
+  }
+  EXPECT_EQ(b.final_state, a.final_state);
+
+  auto message = [&](easy::integrator m) -> std::string {
+    try {
+      (void)easy::simulate<easy::compile_only<easy::integrator::bdf>>(b_sys, {.t1 = 0.1, .method = m});
+    } catch (const easy::simulation_error& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  const std::string ros = message(easy::integrator::rosenbrock4);
+  EXPECT_NE(ros.find("integrator::rosenbrock4 is not compiled into this call, which compiles integrator::bdf only"),
+            std::string::npos)
+      << ros;
+  EXPECT_NE(ros.find("easy::compile_only<easy::integrator::rosenbrock4>"), std::string::npos) << ros;
+  const std::string rk = message(easy::integrator::rk4);
+  EXPECT_NE(rk.find("integrator::rk4 is not compiled into this call, which compiles integrator::bdf only"),
+            std::string::npos)
+      << rk;
+  EXPECT_NE(message(easy::integrator::dopri5).find("integrator::dopri5 is not compiled"), std::string::npos);
+
+  // The set of the two stiff methods: rosenbrock4 runs too, and rk4 is refused naming both.
+  constexpr auto stiff_pair = easy::compile_only<easy::integrator::bdf, easy::integrator::rosenbrock4>;
+  static_assert(easy::compiles(stiff_pair, easy::integrator::rosenbrock4) &&
+                !easy::compiles(stiff_pair, easy::integrator::dopri5));
+  auto c_sys = easy_test::make_switched_lag(tc1, tau);
+  const auto c = easy::simulate<stiff_pair>(c_sys, o);
+  EXPECT_EQ(c.final_state, a.final_state);
+  try {
+    (void)easy::simulate<stiff_pair>(c_sys, {.t1 = 0.1, .method = easy::integrator::rk4});
+    FAIL() << "rk4 ran in a call compiled for the stiff methods only";
+  } catch (const easy::simulation_error& e) {
+    EXPECT_NE(std::string(e.what()).find("which compiles integrator::rosenbrock4, integrator::bdf only"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // Per-state absolute tolerances: on two identical decays x' = -x from 1 with rtol 1e-12, the

@@ -13,19 +13,22 @@
 ///                system (the model on a dual number) or finite differences
 ///   bdf          variable-order (1-5) NDF/BDF as in ode15s, with CVODE's Jacobian and
 ///                factorisation reuse, per-state atol, dense output (easy/analysis/bdf.hpp);
-///                compiled like rosenbrock4, with `with_stiff`
+///                compiled like rosenbrock4, with `with_stiff` or compile_only<integrator::bdf>
 /// SUNDIALS CVODE (BDF or Adams) is an optional backend: easy/analysis/cvode.hpp.
 ///
 /// What a call compiles. Every integrator that a call can select at run time is compiled for its
 /// model. The stiff one also compiles the whole model a second time, on a dual number, for its
 /// exact Jacobian: that doubles the build time of a typical translation unit, or more. So a call
-/// compiles rk4 and dopri5, and the stiff integrator only when it asks for it:
+/// compiles rk4 and dopri5, and the stiff integrators only when it asks for them; a call whose
+/// method is fixed compiles that one only:
 ///
 ///   easy::simulate(sys, {.method = easy::integrator::dopri5});                        // rk4, dopri5
-///   easy::simulate<easy::with_stiff>(sys, {.method = easy::integrator::rosenbrock4}); // all three
+///   easy::simulate<easy::with_stiff>(sys, {.method = easy::integrator::rosenbrock4}); // all four
+///   easy::simulate<easy::compile_only<easy::integrator::bdf>>(sys, {.method = easy::integrator::bdf});
 ///
-/// Selecting rosenbrock4 in a call compiled without it throws a simulation_error before the run
-/// starts, naming the fix.
+/// (compile_only<m1, m2...> is a set; compiled_integrators::only_bdf etc. spell the single ones.)
+/// Selecting a method in a call compiled without it throws a simulation_error before the run
+/// starts, naming the method, the set compiled and the fix.
 ///
 /// Time events. Switch times that components declare (SW's TC1 and TC2) split the run into
 /// segments; each segment ends exactly on its event and the integrator restarts after it.
@@ -111,13 +114,31 @@ enum class integrator {
   bdf,          ///< variable-order NDF/BDF 1-5, stiff, Jacobian reuse, dense output
 };
 
-/// Which integrators a call of easy::simulate compiles (see the top of this header).
-enum class compiled_integrators {
-  explicit_only,  ///< rk4 and dopri5 (the default)
-  with_stiff,     ///< rk4, dopri5 and rosenbrock4 (the model is compiled on a dual number too)
+/// Which integrators a call of easy::simulate compiles (see the top of this header): a set of
+/// integrators, bit 1 << integrator::m for method m.
+enum class compiled_integrators : unsigned {
+  only_rk4 = 1u << static_cast<unsigned>(integrator::rk4),
+  only_dopri5 = 1u << static_cast<unsigned>(integrator::dopri5),
+  only_rosenbrock4 = 1u << static_cast<unsigned>(integrator::rosenbrock4),
+  only_bdf = 1u << static_cast<unsigned>(integrator::bdf),
+  explicit_only = only_rk4 | only_dopri5,  ///< rk4 and dopri5 (the default)
+  /// all four (rosenbrock4 and bdf compile the model on a dual number too)
+  with_stiff = explicit_only | only_rosenbrock4 | only_bdf,
 };
 inline constexpr compiled_integrators explicit_only = compiled_integrators::explicit_only;
 inline constexpr compiled_integrators with_stiff = compiled_integrators::with_stiff;
+
+/// The set of the integrators listed, for a call that compiles only those:
+///   easy::simulate<easy::compile_only<easy::integrator::bdf>>(sys, {.method = easy::integrator::bdf});
+template <integrator... Methods>
+  requires(sizeof...(Methods) > 0)
+inline constexpr compiled_integrators compile_only =
+    static_cast<compiled_integrators>(((1u << static_cast<unsigned>(Methods)) | ...));
+
+/// True if the set `set` holds the integrator `m`.
+constexpr bool compiles(compiled_integrators set, integrator m) {
+  return ((static_cast<unsigned>(set) >> static_cast<unsigned>(m)) & 1u) != 0;
+}
 
 /// How the stiff integrator gets the Jacobian of the fused system.
 enum class jacobian_method {
@@ -1047,6 +1068,34 @@ class simulation_run {
 
 }  // namespace detail
 
+namespace detail {
+
+inline const char* integrator_name(integrator m) {
+  switch (m) {
+    case integrator::rk4: return "rk4";
+    case integrator::dopri5: return "dopri5";
+    case integrator::rosenbrock4: return "rosenbrock4";
+    case integrator::bdf: return "bdf";
+  }
+  return "(unknown integrator)";
+}
+
+/// Why a call compiled for the set `set` cannot run `method`, and the call that can.
+inline std::string not_compiled_message(compiled_integrators set, integrator method) {
+  const std::string name = integrator_name(method);
+  std::string list;
+  for (auto m : {integrator::rk4, integrator::dopri5, integrator::rosenbrock4, integrator::bdf})
+    if (compiles(set, m)) list += (list.empty() ? "integrator::" : ", integrator::") + std::string(integrator_name(m));
+  const bool stiff = method == integrator::rosenbrock4 || method == integrator::bdf;
+  return "easy::simulate: integrator::" + name + " is not compiled into this call, which compiles " + list +
+         " only; call easy::simulate<easy::compile_only<easy::integrator::" + name + ">>(...)" +
+         (stiff ? " or easy::simulate<easy::with_stiff>(...) (a stiff method compiles the model on a dual number for "
+                  "the exact Jacobian)"
+                : " or easy::simulate(...) (rk4 and dopri5)");
+}
+
+}  // namespace detail
+
 /// Simulates from the state x0, calling on_event(record, sys, x) at every state event (see the
 /// top of this header). `Compiled`: which integrators this call compiles.
 template <compiled_integrators Compiled = compiled_integrators::explicit_only, class Model, class Handler>
@@ -1054,26 +1103,28 @@ simulation_result<typename system<Model, double>::state_type> simulate(
     system<Model, double>& sys, const typename system<Model, double>::state_type& x0,
     const simulation_options& o, Handler&& on_event) {
   using sys_t = system<Model, double>;
-  const bool stiff = o.method == integrator::rosenbrock4 || o.method == integrator::bdf;
-  if (stiff && Compiled != compiled_integrators::with_stiff)
-    throw simulation_error(
-        std::string("easy::simulate: integrator::") + (o.method == integrator::bdf ? "bdf" : "rosenbrock4") +
-        " is not compiled into this call; call "
-        "easy::simulate<easy::with_stiff>(...) (it compiles the model on a dual number for the "
-        "exact Jacobian)");
+  if (!compiles(Compiled, o.method)) throw simulation_error(detail::not_compiled_message(Compiled, o.method));
   detail::check_atol_per_state<sys_t>(o);
   detail::simulation_run<sys_t> run(sys, x0, o);
   auto go = [&](auto&& stepper) {
     run.run(stepper, on_event);
     return run.finish(stepper);
   };
-  if (o.method == integrator::rk4) return go(detail::rk4_adaptor<sys_t>(run.counted(), o));
-  if constexpr (Compiled == compiled_integrators::with_stiff && sys_t::n_states > 0) {
+  // Only the adaptors of the set are instantiated. A model with no states runs the stiff methods
+  // on dopri5 (nothing is stiff), so dopri5 is compiled for it whatever the set.
+  constexpr bool has_states = sys_t::n_states > 0;
+  if constexpr (compiles(Compiled, integrator::rk4))
+    if (o.method == integrator::rk4) return go(detail::rk4_adaptor<sys_t>(run.counted(), o));
+  if constexpr (has_states && compiles(Compiled, integrator::rosenbrock4))
     if (o.method == integrator::rosenbrock4) return go(detail::rosenbrock_adaptor<sys_t>(run.rhs(), o));
+  if constexpr (has_states && compiles(Compiled, integrator::bdf))
     if (o.method == integrator::bdf) return go(detail::bdf_adaptor<sys_t>(run.rhs(), o));
+  if constexpr (!has_states || compiles(Compiled, integrator::dopri5)) {
+    // dopri5; and the stiff methods on a model with no states.
+    return go(detail::dopri5_adaptor<sys_t>(run.counted(), o));
+  } else {
+    throw simulation_error(detail::not_compiled_message(Compiled, o.method));  // not reached: checked above
   }
-  // dopri5; and the stiff methods on a model with no states (nothing is stiff).
-  return go(detail::dopri5_adaptor<sys_t>(run.counted(), o));
 }
 
 /// Simulates from the state x0; state events are located, recorded and reported.
