@@ -54,7 +54,7 @@ int main() try {
     x0[sys.state_index("rb.z")] = -(at_eq("rb.h") + 0.1);
     x0[sys.state_index("rb.w")] = s;
     sys.set_initial_state(x0);
-    const auto run = easy::simulate<easy::with_stiff>(
+    const auto run = easy::simulate<easy::compile_only<easy::integrator::bdf>>(
         sys, {.t1 = t_end, .method = easy::integrator::bdf, .rtol = 1e-6, .atol = 1e-8,
               .print_interval = dt_print, .record = names});
     const auto& h = run.history;

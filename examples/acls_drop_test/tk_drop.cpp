@@ -20,7 +20,7 @@ easy::time_history drop_history(const std::string& data_path, double sink_ftps, 
   x0[sys.state_index("rb.z")] = -(h_eq + 0.1);
   x0[sys.state_index("rb.w")] = sink_ftps;
   sys.set_initial_state(x0);
-  const auto run = easy::simulate<easy::with_stiff>(
+  const auto run = easy::simulate<easy::compile_only<easy::integrator::bdf>>(
       sys, {.t1 = t_end, .method = easy::integrator::bdf, .rtol = 1e-6, .atol = 1e-8,
             .print_interval = 0.002, .record = {"rb.h", "tk.lift"}});
   easy::time_history out({"h", "n"}, {"ft", "g"});

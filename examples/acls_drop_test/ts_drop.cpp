@@ -101,7 +101,7 @@ easy::time_history drop_history(const std::string& data_path, double sink_ftps, 
   sys.set_initial("ts.pc", 140);
   const easy::simulation_options settle{.t1 = 4.0, .method = easy::integrator::bdf, .rtol = 1e-6,
                                         .atol = 1e-8, .print_interval = 1.0, .record = {"rb.h"}};
-  sys.set_initial_state(easy::simulate<easy::with_stiff>(sys, settle).final_state);
+  sys.set_initial_state(easy::simulate<easy::compile_only<easy::integrator::bdf>>(sys, settle).final_state);
   if (std::getenv("ACLS_TS_DEBUG") != nullptr) {
     const auto xs = sys.initial_state();
     std::fprintf(stderr, "ts_drop: settled h = %.4f ft, p_t %.2f, p_c %.2f psfg, n %.4f\n",
@@ -121,7 +121,7 @@ easy::time_history drop_history(const std::string& data_path, double sink_ftps, 
   const easy::simulation_options drop{.t1 = t_end, .method = easy::integrator::bdf, .rtol = 1e-6,
                                       .atol = 1e-8, .print_interval = 0.002,
                                       .record = {"rb.h", "ts.lift"}};
-  const auto run = easy::simulate<easy::with_stiff>(sys, drop);
+  const auto run = easy::simulate<easy::compile_only<easy::integrator::bdf>>(sys, drop);
   const auto& h = run.history;
   easy::time_history out({"h", "n"}, {"ft", "g"});
   out.reserve(h.rows());

@@ -323,6 +323,7 @@ struct landing_run {
 
 /// The phases as events of one stiff run (easy::bdf by default; rosenbrock4 for comparison) from
 /// the trimmed approach; the summary.
+template <easy::compiled_integrators Compiled = easy::compile_only<easy::integrator::bdf>>  // build time: bdf only
 inline landing_run run_landing(landing_system& sys, const landing_data& d, const run_options& o,
                                const jindivik::flight_point& fp, double print_interval = 0.01,
                                easy::integrator method = easy::integrator::bdf) {
@@ -342,7 +343,7 @@ inline landing_run run_landing(landing_system& sys, const landing_data& d, const
     return easy::event_action::proceed;
   };
   landing_run out;
-  out.sim = easy::simulate<easy::with_stiff>(
+  out.sim = easy::simulate<Compiled>(
       sys,
       {.t1 = o.t_max, .method = method, .dt = 1e-3, .rtol = 1e-6, .atol = 1e-6,
        .max_dt = 0.05, .print_interval = print_interval, .record = recorded_signals(), .events = events,

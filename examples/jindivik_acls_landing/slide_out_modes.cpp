@@ -34,7 +34,9 @@ int main(int argc, char** argv) {
   for (auto& [n, v] : sets) sys.set_parameter(n, v);
   auto fp = landing::trim_approach(sys, d, o);
   auto c0 = std::clock();
-  auto run = landing::run_landing(sys, d, o, fp, 0.01, method ? easy::integrator::bdf : easy::integrator::rosenbrock4);
+  constexpr auto stiff_pair = easy::compile_only<easy::integrator::bdf, easy::integrator::rosenbrock4>;
+  auto run = landing::run_landing<stiff_pair>(sys, d, o, fp, 0.01,
+                                              method ? easy::integrator::bdf : easy::integrator::rosenbrock4);
   double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
   const auto& s = run.summary;
   std::printf("cpu %.2f s, t_end %.2f steps %zu rej %zu rhs %zu jac %zu restarts %zu\n", cpu, run.sim.final_time,

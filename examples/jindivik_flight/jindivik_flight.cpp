@@ -149,8 +149,9 @@ int main(int argc, char** argv) try {
       "rb.p",   "rb.r",     "de.fo",   "ar.ail", "eng.thrust", "wind.ut", "wind.vt", "wind.wt",
       "gust.wg", "pit_cmd.y", "rb.zd"};
   const double step = jindivik::step;
-  const auto run = easy::simulate(sys, {.t1 = t_end, .method = easy::integrator::rk4, .dt = step,
-                                        .print_interval = 0.05, .record = rec});
+  // rk4 only is compiled (build time, docs/build_time.md).
+  const auto run = easy::simulate<easy::compile_only<easy::integrator::rk4>>(
+      sys, {.t1 = t_end, .method = easy::integrator::rk4, .dt = step, .print_interval = 0.05, .record = rec});
   const auto& hist = run.history;
   auto extreme = [&](const char* name, bool largest) {
     const auto& c = hist.column(name);

@@ -138,7 +138,7 @@ TEST_F(LandingTest, SettledStateIsTheStaticEquilibrium) {
   auto sys = base->sys;
   sys.set_initial_state(run->sim.final_state);
   const double t0 = run->sim.final_time;
-  const auto settle = easy::simulate<easy::with_stiff>(
+  const auto settle = easy::simulate<easy::compile_only<easy::integrator::bdf>>(
       sys, {.t0 = t0, .t1 = t0 + 15, .method = easy::integrator::bdf, .rtol = 1e-8, .atol = 1e-8,
             .print_interval = 0.5, .record = {"rb.h", "rb.pit", "tk.pt", "tk.pc", "rb.xd"}});
   sys.set_initial_state(settle.final_state);

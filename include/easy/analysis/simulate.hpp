@@ -130,10 +130,15 @@ inline constexpr compiled_integrators with_stiff = compiled_integrators::with_st
 
 /// The set of the integrators listed, for a call that compiles only those:
 ///   easy::simulate<easy::compile_only<easy::integrator::bdf>>(sys, {.method = easy::integrator::bdf});
+namespace detail {
 template <integrator... Methods>
-  requires(sizeof...(Methods) > 0)
-inline constexpr compiled_integrators compile_only =
-    static_cast<compiled_integrators>(((1u << static_cast<unsigned>(Methods)) | ...));
+consteval compiled_integrators integrator_set() {
+  static_assert(sizeof...(Methods) > 0, "easy::compile_only<...> lists no integrator: a call must compile one");
+  return static_cast<compiled_integrators>((0u | ... | (1u << static_cast<unsigned>(Methods))));
+}
+}  // namespace detail
+template <integrator... Methods>
+inline constexpr compiled_integrators compile_only = detail::integrator_set<Methods...>();
 
 /// True if the set `set` holds the integrator `m`.
 constexpr bool compiles(compiled_integrators set, integrator m) {
@@ -1102,6 +1107,9 @@ template <compiled_integrators Compiled = compiled_integrators::explicit_only, c
 simulation_result<typename system<Model, double>::state_type> simulate(
     system<Model, double>& sys, const typename system<Model, double>::state_type& x0,
     const simulation_options& o, Handler&& on_event) {
+  static_assert(static_cast<unsigned>(Compiled) != 0 &&
+                    (static_cast<unsigned>(Compiled) & ~static_cast<unsigned>(compiled_integrators::with_stiff)) == 0,
+                "easy::simulate<Compiled>: Compiled is not a set of integrators (easy::compile_only<...>)");
   using sys_t = system<Model, double>;
   if (!compiles(Compiled, o.method)) throw simulation_error(detail::not_compiled_message(Compiled, o.method));
   detail::check_atol_per_state<sys_t>(o);
