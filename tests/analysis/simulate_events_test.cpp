@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "test_components.hpp"
 
@@ -166,6 +167,75 @@ TEST(SimulateEvents, PrintsContinueAfterAnEvent) {
   ASSERT_EQ(run.history.rows(), 9u);
   EXPECT_EQ(run.history.time().back(), 3.0);
   EXPECT_NEAR(run.history.final("body.x"), h0 - 0.5 * g * 9, 1e-6);
+}
+
+// A latch: its discrete state turns on in `update` (after an accepted step) once its input, an
+// output of another component, falls below `below`; its state counts the time since.
+template <class T = double>
+struct latch {
+  static constexpr easy::component_info info{"latch", ""};
+  static constexpr easy::input<"u", "ft"> u{};
+  static constexpr easy::state<"on_time", "s"> on_time{};
+  static constexpr easy::output<"on", "0/1", easy::no_feedthrough> on{};
+  static constexpr easy::port_list ports{u, on_time, on};
+  struct params {
+    T below = 0;
+  };
+  static constexpr easy::parameter_table<1> parameter_info{{{"below", "ft"}}};
+  explicit latch(const params& p = {}) : p_(p) {}
+  const params& parameters() const { return p_; }
+  template <class Ctx>
+  void outputs(Ctx& c) const {
+    c[on] = T(on_ ? 1.0 : 0.0);
+  }
+  template <class Ctx>
+  void derivatives(Ctx& c) const {
+    c.derivative(on_time) = T(on_ ? 1.0 : 0.0);
+  }
+  template <class Ctx>
+  bool update(Ctx& c) {
+    if (on_ || !(easy::value_of(c[u]) < easy::value_of(p_.below))) return false;
+    on_ = true;
+    return true;
+  }
+  params p_;
+  bool on_ = false;
+};
+
+using falling_latch = easy::model<easy::instance<"body", easy_test::mass>, easy::instance<"thrust", easy_test::gain>,
+                                  easy::instance<"latch", latch>, easy::external<"weight", "lb">,
+                                  easy::connect<"weight", "thrust.u">, easy::connect<"thrust.y", "body.f">,
+                                  easy::connect<"body.position_out", "latch.u">>;
+
+// The driver hands the discrete updates the model evaluation it made for the event functions at
+// the step's end (an event on an output). The updates must see the same outputs as when they
+// evaluate the model themselves (no event functions): the runs agree bit for bit, and the latch
+// turns on at the first step end past the time the body falls through 36 ft (the latch state
+// then counts t1 minus that step end, within one step of t1 - sqrt(2 (h0 - 36) / g)).
+TEST(SimulateEvents, DiscreteUpdatesReuseTheEventEvaluation) {
+  for (auto method : {easy::integrator::rk4, easy::integrator::dopri5}) {
+    SCOPED_TRACE(static_cast<int>(method));
+    auto run_with = [&](std::vector<easy::state_event> events) {
+      easy::system<falling_latch> sys;
+      sys.set_params<"body">({.m = 2.0});
+      sys.set_params<"latch">({.below = 36.0});
+      sys.set_input("weight", -2.0 * g);
+      sys.set_initial("body.x", h0);
+      return easy::simulate(sys, {.t1 = 3, .method = method, .dt = 0.01, .max_dt = 0.05, .print_interval = 0.1,
+                                  .events = std::move(events)});
+    };
+    // acceleration is -g throughout: an output event that is evaluated at every step, never fires
+    const auto with_event = run_with({{.signal = "body.acceleration", .level = 0.0}});
+    const auto without = run_with({});
+    EXPECT_TRUE(with_event.events.empty());
+    EXPECT_EQ(with_event.steps, without.steps);
+    EXPECT_EQ(with_event.restarts, without.restarts);
+    for (Eigen::Index i = 0; i < without.final_state.size(); ++i)
+      EXPECT_EQ(with_event.final_state[i], without.final_state[i]) << i;
+    const double t_latch = 3 - without.history.final("latch.on_time");
+    EXPECT_GE(t_latch, std::sqrt(2 * (h0 - 36.0) / g));
+    EXPECT_LE(t_latch, std::sqrt(2 * (h0 - 36.0) / g) + 0.05);  // within one step (max_dt, rk4's dt)
+  }
 }
 
 TEST(SimulateEvents, RejectsBadEventOptions) {

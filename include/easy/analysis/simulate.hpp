@@ -713,15 +713,24 @@ class simulation_run {
   [[nodiscard]] std::size_t n_events() const { return o_.events.size(); }
   [[nodiscard]] crossing direction(std::size_t k) const { return o_.events[k].direction; }
 
-  /// The event functions at (x, t): signal minus level.
-  void event_values(const state& x, double t, double* g) const {
+  /// The event functions at (x, t): signal minus level. `keep`: the model's evaluation there
+  /// (none if every event function is a state) is kept in step_end_, for the discrete updates.
+  void event_values(const state& x, double t, double* g, bool keep = false) {
     if (states_only_) {
       for (std::size_t k = 0; k < event_refs_.size(); ++k)
         g[k] = x[static_cast<Eigen::Index>(event_refs_[k].index)] - o_.events[k].level;
       return;
     }
-    const auto snap = sys_.evaluate(x, t);
-    for (std::size_t k = 0; k < event_refs_.size(); ++k) g[k] = snap[event_refs_[k]] - o_.events[k].level;
+    auto fill = [&](const typename Sys::snapshot& snap) {
+      for (std::size_t k = 0; k < event_refs_.size(); ++k) g[k] = snap[event_refs_[k]] - o_.events[k].level;
+    };
+    if (keep) {
+      step_end_ = sys_.evaluate(x, t);
+      have_step_end_ = true;
+      fill(step_end_);
+    } else {
+      fill(sys_.evaluate(x, t));
+    }
   }
 
   /// Drives the adaptor from t0 to t1 (or a terminal event). A failure throws
@@ -775,6 +784,7 @@ class simulation_run {
 
         // State events in (t_, t1]: the earliest root, and every event within event_tol of it.
         double t_event = std::numeric_limits<double>::infinity();
+        have_step_end_ = false;
         if (have_events) {
           if constexpr (Stepper::locates_events) {
             if (st.root_found()) {
@@ -782,7 +792,7 @@ class simulation_run {
               for (std::size_t k = 0; k < n_events(); ++k) candidate_[k] = st.root_direction(k) != 0 ? t1 : t_event + 1;
             }
           } else {
-            event_values(st.x_now(), t1, g_now_.data());
+            event_values(st.x_now(), t1, g_now_.data(), Sys::has_update_hooks);
             bool probed = false;
             for (std::size_t k = 0; k < n_events(); ++k) {
               candidate_[k] = std::numeric_limits<double>::infinity();
@@ -825,7 +835,9 @@ class simulation_run {
         if (!event) {
           x_ = st.x_now();
           t_ = t1;
-          if constexpr (Sys::has_update_hooks) changed = sys_.update(x_, t_);
+          // The event functions evaluated the model at (x_, t_) already: the updates reuse it.
+          if constexpr (Sys::has_update_hooks)
+            changed = have_step_end_ ? sys_.update(x_, t_, step_end_) : sys_.update(x_, t_);
         }
         while (next_print_ <= last_print_ && print_time(next_print_) <= t_end + snap_tol_) {
           const double tp = std::min(print_time(next_print_), t_end);
@@ -1040,6 +1052,8 @@ class simulation_run {
   double interval_ = 0, snap_tol_ = 0;
   std::size_t last_print_ = 0, next_print_ = 1;
   state x_{}, x_event_{}, x_print_{}, x_try_{};
+  typename Sys::snapshot step_end_{};  // the model at the step's end (x_now, t1), if evaluated
+  bool have_step_end_ = false;
   double t_ = 0;
   double last_event_time_ = -std::numeric_limits<double>::infinity();
   std::size_t streak_ = 0;

@@ -194,17 +194,11 @@ class system {
   /// its discrete state or reset its own states in x. Returns true if anything changed (the
   /// integrator must then restart from the new x).
   bool update(state_type& x, double t) {
-    bool changed = false;
     if constexpr (well_formed && has_update_hooks) {
-      state_type dx;
-      output_type y;
-      y.setZero();
-      evaluate_raw(x.data(), u_.data(), dx.data(), y.data(), t);
-      [&]<std::size_t... I>(std::index_sequence<I...>) {
-        ((changed = call_update<I>(x.data(), dx.data(), y.data(), t) || changed), ...);
-      }(std::make_index_sequence<n_instances>{});
+      snapshot at = evaluate(x, t);
+      return update(x, t, at);
     }
-    return changed;
+    return false;
   }
   static constexpr bool has_update_hooks = [] {
     return []<std::size_t... I>(std::index_sequence<I...>) {
@@ -468,6 +462,20 @@ class system {
     s.y.setZero();
     evaluate_raw(s.x.data(), s.u.data(), s.dxdt.data(), s.y.data(), t);
     return s;
+  }
+
+  /// update(x, t) on the evaluation of the model at (x, t) that the caller already holds: `at`
+  /// must be evaluate(x, t) with the current parameters, inputs and discrete states (the
+  /// simulation driver evaluates its event functions there first), and the model is not
+  /// evaluated again. The hooks read at's derivatives and outputs and may write to them.
+  bool update(state_type& x, double t, snapshot& at) {
+    bool changed = false;
+    if constexpr (well_formed && has_update_hooks) {
+      [&]<std::size_t... I>(std::index_sequence<I...>) {
+        ((changed = call_update<I>(x.data(), at.dxdt.data(), at.y.data(), t) || changed), ...);
+      }(std::make_index_sequence<n_instances>{});
+    }
+    return changed;
   }
 
   /// A check of the components' feedthrough declarations (debug builds of easy::simulate make
