@@ -116,6 +116,10 @@ inline double solve_fanno(double target, double g, double lo, double hi) {
     if (res > 0) lo = m; else hi = m;
     const double fp = sf > 0 ? fanno_f_prime(m, g) / (2 * sf) : 0.0;
     double next = fp != 0 ? m - res / fp : 0.5 * (lo + hi);
+    // Converged: tested before the bracket safeguard, since at the root (res zero or of either
+    // sign at rounding level) m is itself an end of the bracket and the step would be replaced
+    // by a bisection, which then halves its way back (up to 50 more iterations).
+    if (fp != 0 && std::fabs(next - m) <= 4e-16 * m) return next;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (std::fabs(next - m) <= 4e-16 * m || hi - lo <= 4e-16 * hi) return next;
     m = next;
@@ -205,8 +209,10 @@ duct_flow_result<T> duct_flow(const T& p1, const T& p2, const T& t, const T& are
       if (f > 0) lo = m; else hi = m;
       const double fp = s.h * fz::dlnh_dm1(s, kfv, g);
       double next = fp != 0 ? m - f / fp : 0.5 * (lo + hi);
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      const bool done = std::fabs(next - m) <= 1e-14 * m || hi - lo <= 1e-15 * hi;
+      // As in solve_fanno: a converged Newton step is taken before the bracket safeguard.
+      const bool converged = fp != 0 && std::fabs(next - m) <= 1e-14 * m;
+      if (!converged && !(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      const bool done = converged || std::fabs(next - m) <= 1e-14 * m || hi - lo <= 1e-15 * hi;
       m = next;
       s = fz::pressure_ratio(m, kfv, g);
       if (done) break;
