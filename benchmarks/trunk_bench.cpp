@@ -3,11 +3,12 @@
 // evaluation (counter ns_per_element: the cost per trunk element) and the 30 s drop at 6 ft/s
 // (rtol 1e-6, atol 1e-8, recording 5 signals every 0.01 s) as a real-time factor (simulated
 // seconds per second, counter realtime_x), by rosenbrock4 (argument 0) and bdf (1, the example's
-// method), and by bdf on the same vehicle with a fan of 95 lb/min free delivery instead of 100
-// (argument 2): at 100 lb/min the static equilibrium is linearly unstable (a heave-pressure mode
-// at 8.7 ± 49.0i /s, the frozen ends just clear of the ground) and the drop ends in a limit cycle
-// of ~7.8 Hz, ±0.0002 ft that the integrator resolves to the end; at 95 lb/min the ends rest on
-// the ground, every mode is damped and the vehicle settles. Counters beside the speed: the
+// method) on the shipped data set (fan 95 lb/min free delivery: the frozen ends rest on the
+// ground, every mode of the linear model about the trim is damped and the vehicle settles), and
+// by bdf on the same vehicle with the data set's former fan of 100 lb/min (argument 2): there the
+// static equilibrium is linearly unstable (a heave-pressure mode at 8.7 ± 49.0i /s, the frozen
+// ends just clear of the ground) and the drop ends in a limit cycle of ~7.8 Hz, ±0.0002 ft that
+// the integrator resolves to the end (docs/cushion.md). Counters beside the speed: the
 // achieved error against a rosenbrock4 run at rtol 1e-10, atol 1e-12 (height over the first 3 s
 // and over 30 s, peak lift), the least damped mode of easy::linearize about the equilibrium,
 // and the height and lift swing left over the last 5 s.
@@ -42,9 +43,9 @@ const acls_drop::system& trimmed() {
   return sys;
 }
 
-// The same vehicle with the stable operating point (argument 2 of the drop).
-const acls_drop::system& trimmed_stable() {
-  static const acls_drop::system sys = make_trimmed(95.0);
+// The same vehicle with the former, self-excited operating point (argument 2 of the drop).
+const acls_drop::system& trimmed_unstable() {
+  static const acls_drop::system sys = make_trimmed(100.0);
   return sys;
 }
 
@@ -83,17 +84,19 @@ easy::time_history drop_history(acls_drop::system sys, easy::integrator method, 
 }
 
 // The accuracy reference of each vehicle: rosenbrock4 at rtol 1e-10, atol 1e-12 (computed once).
-const easy::time_history& reference(bool stable) {
-  static const easy::time_history unstable_ref =
-      drop_history(dropped(trimmed()), easy::integrator::rosenbrock4, 1e-10, 1e-12);
-  static const easy::time_history stable_ref =
-      drop_history(dropped(trimmed_stable()), easy::integrator::rosenbrock4, 1e-10, 1e-12);
-  return stable ? stable_ref : unstable_ref;
+const easy::time_history& reference(bool unstable) {
+  if (unstable) {
+    static const easy::time_history ref =
+        drop_history(dropped(trimmed_unstable()), easy::integrator::rosenbrock4, 1e-10, 1e-12);
+    return ref;
+  }
+  static const easy::time_history ref = drop_history(dropped(trimmed()), easy::integrator::rosenbrock4, 1e-10, 1e-12);
+  return ref;
 }
 
 void BM_DropTest30s(benchmark::State& st) {
-  const bool stable = st.range(0) == 2;
-  auto sys = dropped(stable ? trimmed_stable() : trimmed());
+  const bool unstable = st.range(0) == 2;
+  auto sys = dropped(unstable ? trimmed_unstable() : trimmed());
   const auto method = st.range(0) == 0 ? easy::integrator::rosenbrock4 : easy::integrator::bdf;
   std::size_t steps = 0, jacobians = 0;
   easy::time_history h;
@@ -111,7 +114,7 @@ void BM_DropTest30s(benchmark::State& st) {
   st.counters["jacobians"] = static_cast<double>(jacobians);
   // Achieved error against the reference, outside the timing: the largest height difference
   // over the impact (t <= 3 s) and over the whole run [ft], and the peak lift's relative error.
-  const auto& ref = reference(stable);
+  const auto& ref = reference(unstable);
   double e3 = 0, e30 = 0, peak = 0, peak_ref = 0, h_lo = 1e300, h_hi = -1e300, l_lo = 1e300, l_hi = -1e300;
   for (std::size_t i = 0; i < h.rows() && i < ref.rows(); ++i) {
     if (h.time()[i] >= 25.0) {  // what is left of the motion over the last 5 s
@@ -131,7 +134,7 @@ void BM_DropTest30s(benchmark::State& st) {
   st.counters["err_peak_lift_rel"] = std::abs(peak - peak_ref) / peak_ref;
   // The least damped mode of the linear model about the trimmed equilibrium (easy::linearize):
   // a positive real part means the equilibrium is unstable and the drop ends in a limit cycle.
-  const auto& eq = stable ? trimmed_stable() : trimmed();
+  const auto& eq = unstable ? trimmed_unstable() : trimmed();
   const auto lin = easy::linearize(eq, eq.initial_state(), eq.inputs(), {.outputs = {"rb.z"}});
   const Eigen::EigenSolver<Eigen::MatrixXd> modes(lin.A);
   std::complex<double> least = modes.eigenvalues()[0];
@@ -142,7 +145,7 @@ void BM_DropTest30s(benchmark::State& st) {
   st.counters["h_swing_25_30s_ft"] = h_hi - h_lo;
   st.counters["lift_swing_25_30s_lb"] = l_hi - l_lo;
 }
-// Argument 0: rosenbrock4; 1: bdf; 2: bdf, fan 95 lb/min (stable equilibrium).
+// Argument 0: rosenbrock4; 1: bdf; 2: bdf, fan 100 lb/min (the former data set: unstable equilibrium).
 BENCHMARK(BM_DropTest30s)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
