@@ -2,7 +2,8 @@
 // fed by a fan (data/acls_drop_test.json, every number sourced or estimated). Static equilibrium
 // by easy::trim (fan flow = leakage, lift = weight, pitching moment zero), then drops at 2..12
 // ft/s from 0.1 ft above it, integrated by the stiff integrator (bdf: the exact Jacobian, reused over
-// ~38 steps; 3-4x faster than rosenbrock4 on this model at the same tolerances, docs/benchmarks.md).
+// ~23 steps; about 9x faster than rosenbrock4 on the 30 s drop at the same tolerances,
+// docs/benchmarks.md).
 // Writes acls_drop_test.csv (every sink rate), acls_drop_test.png (height, load factor, trunk
 // and cushion pressure, footprint against time), acls_drop_peaks.csv/png (peak load factor
 // against sink rate), acls_drop_load_map.csv/png (static lift and pitching moment over heave
