@@ -2,14 +2,22 @@
 /// EASY FM, the Foster-Miller mode's vehicle (seed Vol. II §4.6.3: "the model includes the ACLS
 /// vehicle body dynamics using two orthogonal coordinate frames of reference; an inertial frame
 /// fixed in space and a vehicle frame fixed to the vehicle"). The seed's FM integrates its own
-/// heave-pitch-roll body; easy keeps one body library, so the Foster-Miller mode is a companion
-/// model: FM (foster_miller_trunk.hpp) wired to the library's two-degree-of-freedom body TT
-/// (rigid_body_2dof: heave w and pitch rate q, states w, q, pit, z), the body's specific force
-/// fz/m through a gain (multiply_add). DOF: heave and pitch, the two modes the FMA heave-pitch
-/// program (NASA CR-2550) studies and the ones a drop test excites; roll is not a DOF here (TT
-/// has none: the roll DOF would need rigid_body_6dof with its lateral states frozen); roll is
-/// covered statically by STATIC's roll load map (fm_static.hpp). The c.g. is the body origin;
-/// the runway speed u is held at 0 (drop tests and hover).
+/// heave-pitch-roll body; here FM (foster_miller_trunk.hpp) is wired to a body in two companion
+/// models. The c.g. is the body origin; the runway speed u is held at 0 (drop tests and hover).
+///
+/// heave_pitch_roll_model: FM on its own three-degree-of-freedom body (fm_body.hpp, heave z,
+/// pitch θ, roll φ with exact Euler kinematics, yaw and horizontal motion held), the
+/// Foster-Miller mode proper (CR-2917's heave, pitch and roll):
+///
+///   m z'' = F_down + m g,  J(φ) θ'' = my cφ − mz sφ − J' φ' θ',  Ixx φ'' = mx + ½ J' θ'²
+///
+/// Wiring: rb.h → fm.h, rb.zd → fm.zd, rb.pit/pitd → fm.pit/pitd, rb.rol/rold → fm.rol/rold,
+/// fm.fx, fy, fz, mx, my, mz → rb.fx, fy, fz, mx, my, mz.
+///
+/// heave_pitch_model: FM on the library's two-degree-of-freedom body TT (rigid_body_2dof: heave
+/// w and pitch rate q, states w, q, pit, z), the body's specific force fz/m through a gain
+/// (multiply_add): the modes the FMA heave-pitch program (NASA CR-2550) studies, kept for
+/// models built on TT (roll held at 0).
 ///
 ///   m·(dw/dt − g cθ) = fz,   Iyy·dq/dt = my,   d(pit)/dt = q,   dz/dt = w cθ (earth down)
 ///
@@ -18,6 +26,7 @@
 
 #include "easy/components/aircraft/rigid_body_2dof.hpp"
 #include "easy/components/blocks/multiply_add.hpp"
+#include "easy/components/cushion/foster_miller/fm_body.hpp"
 #include "easy/components/cushion/foster_miller/fm_static.hpp"
 #include "easy/components/cushion/foster_miller_trunk.hpp"
 #include "easy/core/model.hpp"
@@ -47,6 +56,32 @@ inline void set_static_point(heave_pitch_system& sys, const static_point& s) {
   sys.set_initial("rb.pit", s.pitch);
   sys.set_initial("rb.w", 0.0);
   sys.set_initial("rb.q", 0.0);
+  sys.set_initial("fm.pt", s.pt);
+  sys.set_initial("fm.pc", s.pc);
+}
+
+/// The heave-pitch-roll vehicle on FM with the static fan (FMFAN).
+using heave_pitch_roll_model =
+    model<instance<"rb", heave_pitch_roll_body>, instance<"fm", foster_miller_trunk>, connect<"rb.h", "fm.h">,
+          connect<"rb.zd", "fm.zd">, connect<"rb.pit", "fm.pit">, connect<"rb.pitd", "fm.pitd">,
+          connect<"rb.rol", "fm.rol">, connect<"rb.rold", "fm.rold">, connect<"fm.fx", "rb.fx">,
+          connect<"fm.fy", "rb.fy">, connect<"fm.fz", "rb.fz">, connect<"fm.mx", "rb.mx">,
+          connect<"fm.my", "rb.my">, connect<"fm.mz", "rb.mz">>;
+using heave_pitch_roll_system = system<heave_pitch_roll_model>;
+
+/// Sets the body (mass [slug], inertias [slug·ft²]: heave_pitch_roll_body's rules) and the trunk.
+inline void configure(heave_pitch_roll_system& sys, const heave_pitch_roll_body<>::params& body,
+                      const foster_miller_trunk<>::params& p) {
+  sys.set_params<"rb">(body);
+  sys.set_params<"fm">(p);
+}
+
+/// Puts the heave-pitch-roll vehicle at rest at a STATIC point (pose and pressures).
+inline void set_static_point(heave_pitch_roll_system& sys, const static_point& s) {
+  sys.set_initial("rb.z", -s.h);
+  sys.set_initial("rb.pit", s.pitch);
+  sys.set_initial("rb.rol", s.roll);
+  for (const char* v : {"rb.zd", "rb.pitd", "rb.rold"}) sys.set_initial(v, 0.0);
   sys.set_initial("fm.pt", s.pt);
   sys.set_initial("fm.pc", s.pc);
 }
