@@ -107,18 +107,19 @@ int main() {
         easy::simulate(sys, {.t1 = 15.0, .rtol = 1e-8, .atol = 1e-10, .print_interval = 0.005,
                              .record = {"rb.h", "rb.rol", "rb.rold", "fm.pt", "fm.pc", "fm.lift", "fm.mx", "fm.a_fp",
                                         "fm.w_relief"}});
-    double n_peak = 0, roll_rate = 0, t_right = -1;
+    double n_peak = 0, roll_rate = 0, t_right = 0, overshoot = 0;
     for (std::size_t i = 0; i < run.history.rows(); ++i) {
       n_peak = std::max(n_peak, run.history.at(i, "fm.lift") / weight);
       roll_rate = std::max(roll_rate, std::abs(run.history.at(i, "rb.rold")));
-      if (roll0 > 0 && t_right < 0 && std::abs(run.history.at(i, "rb.rol")) < 0.01 * roll0)
-        t_right = run.history.time()[i];
+      if (std::abs(run.history.at(i, "rb.rol")) >= 0.01 * roll0) t_right = run.history.time()[i];
+      overshoot = std::min(overshoot, run.history.at(i, "rb.rol"));
     }
     const std::size_t last = run.history.rows() - 1;
     std::printf("drop:   4 ft/s from 0.3 ft above, roll %.1f deg: peak load factor %.3f g; h at 15 s %.4f ft "
                 "(STATIC %.4f); roll at 15 s %.3g deg, peak roll rate %.2f deg/s", roll0, n_peak,
                 run.history.at(last, "rb.h"), eq.h, run.history.at(last, "rb.rol"), roll_rate);
-    if (roll0 > 0) std::printf(", within 1 %% of the initial roll from %.3f s", t_right);
+    if (roll0 > 0)
+      std::printf(", overshoot %.3f deg, within 1 %% of the initial roll after %.3f s", overshoot, t_right);
     std::printf("\n");
     const std::string stem = roll0 > 0 ? "fm_drop_rolled" : "fm_drop";
     run.history.write_csv(stem + ".csv");

@@ -5,8 +5,9 @@
 /// ordinary component for steady state, linear analysis and simulation. The FMA reports are not
 /// available: the model is derived from the seed's descriptions and first principles, reusing
 /// the cushion family's chambers, orifices and periphery (docs/cushion.md, "Foster-Miller trunk
-/// FM", lists every assumption). The Foster-Miller mode (its own heave-pitch body and the
-/// static analysis STATIC) is foster_miller/fm_static.hpp.
+/// FM", lists every assumption). The Foster-Miller mode is its own heave-pitch-roll body
+/// (foster_miller/fm_body.hpp, wired to FM in foster_miller/fm_vehicle.hpp) and the static
+/// analysis STATIC (foster_miller/fm_static.hpp).
 ///
 /// Routines (include/easy/components/cushion/foster_miller/):
 ///   SEGMNT, TRUNK, HYCURV, SHAPE1, SHAPE2, CDVCHP   fm_geometry.hpp  racetrack segments; circular

@@ -304,7 +304,7 @@ TEST(FosterMillerRollVehicle, RollModePredictsARollPerturbation) {
   // the first nonlinear term is cubic: the nonlinear response departs from the linear one by
   // ~(2.6 %)² ~ 1e-3. Allowed: 1 % of the perturbation over 0.4 s, 1 % on the decay rate, the
   // damped frequency and the damping ratio (the interpolation errors of the measurements at
-  // 1e-4 s rows are below 1e-6).
+  // 5e-4 s rows, ~(ω Δt)²/8, are below 1e-5).
   for (const double damping : {500.0, 20.0}) {
     auto p = trunk();
     p.damping = damping;
@@ -337,7 +337,7 @@ TEST(FosterMillerRollVehicle, RollModePredictsARollPerturbation) {
     auto x = sys.initial_state();
     x[sys.state_index("rb.rol")] += dphi;
     sys.set_initial_state(x);
-    const auto run = easy::simulate(sys, {.t1 = 2.5, .rtol = 1e-10, .atol = 1e-12, .print_interval = 1e-4,
+    const auto run = easy::simulate(sys, {.t1 = 2.0, .rtol = 1e-10, .atol = 1e-12, .print_interval = 5e-4,
                                           .record = {"rb.rol", "rb.rold"}});
     const auto c = crossings_of(run.history, "rb.rol", "rb.rold");
     if (zeta > 1) {
@@ -345,7 +345,7 @@ TEST(FosterMillerRollVehicle, RollModePredictsARollPerturbation) {
       // slow root's rate.
       EXPECT_TRUE(c.zeros.empty());
       const double slow = rm.eigenvalue.real();  // the root nearer zero
-      const std::size_t i1 = 5000, i2 = 10000;   // t = 0.5 s and 1.0 s
+      const std::size_t i1 = 1000, i2 = 2000;    // t = 0.5 s and 1.0 s
       const double rate = std::log(run.history.at(i2, "rb.rol") / run.history.at(i1, "rb.rol")) /
                           (run.history.time()[i2] - run.history.time()[i1]);
       std::printf("  decay rate %.5f 1/s (linear %.5f)\n", rate, slow);
