@@ -1,7 +1,9 @@
 // The Jindivik ACLS landing: trimmed approach on a glide slope, flare, touchdown on the air
-// cushion (first trunk contact), slide-out with runway friction, stop; one easy::bdf run with
+// cushion (first trunk contact), slide-out with runway friction (and, with --arrestment on, the
+// hook caught by the arresting gear AS), stop; one easy::bdf run with
 // the phase changes as state events. Prints the landing summary; writes
 // jindivik_acls_landing.csv and jindivik_acls_landing.png. Run with --help for the options.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -21,12 +23,13 @@ const char* usage =
     "  --wind KT               headwind at 50 ft, kt (-10 .. 40; negative: tailwind)\n"
     "  --turbulence KT         Dryden W20 (MIL-F-8785C), kt (0 calm, 15 light, 30 moderate)\n"
     "  --seed N                first seed of the four white noises (>= 1)\n"
-    "  --arrestment on|off     arresting gear (not fitted to this model: off only)\n"
+    "  --arrestment on|off     arresting gear AS: the hook catches a pendant across the runway\n"
+    "  --pendant-distance FT   pendant beyond the threshold (the glide path's 50 ft point), ft (0 .. 10000]\n"
     "  --data PATH             ACLS data and run defaults (default: data/jindivik_acls.json)\n"
     "  --flight-data PATH      airframe data (default: examples/jindivik_flight/data/jindivik.json)\n"
     "  --output PREFIX         output files PREFIX.csv, PREFIX.png (default: jindivik_acls_landing)\n"
     "  --help                  this text\n"
-    "Defaults of the first seven come from the \"run\" section of the ACLS data file.\n";
+    "Defaults of the first nine come from the \"run\" section of the ACLS data file.\n";
 
 double parse_number(const std::string& option, const char* text) {
   char* end = nullptr;
@@ -68,6 +71,8 @@ int main(int argc, char** argv) try {
       if (v != "on" && v != "off")
         throw easy::data_error("jindivik_acls_landing: option --arrestment: '" + v + "' must be on or off");
       o.arrestment = v == "on";
+    } else if (a == "--pendant-distance") {
+      o.pendant_distance = parse_number(a, v.c_str());
     } else {
       throw easy::data_error("jindivik_acls_landing: unknown option '" + a + "' (see --help)");
     }
@@ -103,6 +108,15 @@ int main(int argc, char** argv) try {
               s.slide_out_distance, s.t_stop - s.t_touchdown, s.stopping_distance);
   std::printf("  attitude over run   pitch %.2f .. %.2f deg, |roll| <= %.2f deg\n", s.pitch_min, s.pitch_max,
               s.roll_max);
+  if (o.arrestment) {
+    std::printf("  arrestment          pendant at runway x %.0f ft (%.0f ft beyond the threshold)\n", s.pendant_x,
+                o.pendant_distance);
+    if (!std::isnan(s.t_engage))
+      std::printf("  hook engaged at     %8.2f s   ground speed %.1f ft/s (%.1f kt); peak hook load %.0f lb (%.2f W)\n"
+                  "  arrestment runout   %8.0f ft to the stop; energy taken by the gear %.4g ft*lb\n",
+                  s.t_engage, s.engage_speed, s.engage_speed / landing::knot, s.peak_hook_load,
+                  s.peak_hook_load / o.weight, s.arrest_runout, s.arrest_energy);
+  }
   if (s.exceedances.empty()) {
     std::printf("  limits              none exceeded\n");
   } else {
@@ -127,16 +141,19 @@ int main(int argc, char** argv) try {
     out.append(h.time()[k], row);
   }
   out.write_csv(prefix + ".csv");
+  std::vector<easy::plot_panel> panels{{{"rb.h"}, "height [ft]"},
+                                       {{"pos.fo"}, "runway x [ft]"},
+                                       {{"rb.zd", "rb.xd"}, "sink, ground speed [ft/s]"},
+                                       {{"rb.pit", "rb.rol", "va.alpha"}, "attitude [deg]"},
+                                       {{"nz"}, "load factor [g]"},
+                                       {{"tk.pt", "tk.pc"}, "pressure [psfg]"},
+                                       {{"tk.a_fp", "tk.a_c"}, "area [ft^2]"},
+                                       {{"tk.lift", "tk.fx", "tk.fz"}, "trunk force [lb]"}};
+  if (o.arrestment) panels.push_back({{"gear.hook_load", "gear.fx", "gear.fz"}, "hook force [lb]"});
   easy::plot_png(out, {.path = prefix + ".png",
-                       .title = "Jindivik ACLS landing: approach, flare, touchdown, slide-out",
-                       .panels = {{{"rb.h"}, "height [ft]"},
-                                  {{"pos.fo"}, "runway x [ft]"},
-                                  {{"rb.zd", "rb.xd"}, "sink, ground speed [ft/s]"},
-                                  {{"rb.pit", "rb.rol", "va.alpha"}, "attitude [deg]"},
-                                  {{"nz"}, "load factor [g]"},
-                                  {{"tk.pt", "tk.pc"}, "pressure [psfg]"},
-                                  {{"tk.a_fp", "tk.a_c"}, "area [ft^2]"},
-                                  {{"tk.lift", "tk.fx", "tk.fz"}, "trunk force [lb]"}}});
+                       .title = o.arrestment ? "Jindivik ACLS landing: approach, flare, touchdown, arrested slide-out"
+                                             : "Jindivik ACLS landing: approach, flare, touchdown, slide-out",
+                       .panels = panels});
   std::printf("wrote %s.csv and %s.png\n", prefix.c_str(), prefix.c_str());
   return 0;
 } catch (const std::exception& e) {

@@ -5,18 +5,23 @@
 //
 //   eng.p_bleed, eng.t_bleed -> inlet (restriction) -> duct (DU) -> valve (DV)
 //     -> fan (FT tip-turbine fan, entraining ambient air) -> tk (TK inelastic trunk and cushion)
-//   tk.fx + eng.thrust -> fsum (S2) -> ol.fx_ext;  tk.fz -> ol.fz_ext;  tk.my -> ol.ty_ext
-//   tk.fy -> dl.fy_ext;  tk.mx -> dl.tx_ext;  tk.mz -> dl.tz_ext
+//   eng.thrust + tk.* + gear.* -> fsum (S3) -> ol.fx_ext, ol.fz_ext, ol.ty_ext (longitudinal)
+//                                            and dl.fy_ext, dl.tx_ext, dl.tz_ext (lateral)
 //   tk.pt -> pt_abs (psfg to psia) -> fan.p3: the fan reads the trunk's state, not its output
 //            tk.pt_abs, so that the fan and the trunk (whose outputs read the fan's t3) make no
 //            component-level loop
 //   rb.xd -> pos (runway position, an integrator) -> tk.x;  tk.ground is the runway (TERRA)
+//   pos.fo, pos_y.fo (lateral position), rb.xd, rb.yd, rb attitude -> gear (AS arresting gear:
+//            body-axis hook load about the c.g. at the hook point). Arrestment off is the
+//            pendant beyond the runway (landing_setup.hpp): the gear never engages and its
+//            force is exactly zero, so the off landing is the same model with zero gear load
 //
 // The trunk's ground loads are body-axis forces and moments about the c.g.; OL and DL add them
 // to the aerodynamic forces (their *_ext inputs) and divide by the mass, as the rigid body's
 // specific-force inputs require. Aerodynamic ground effect is not modelled. Shared by the
 // example (jindivik_acls_landing.cpp), its test (tests/examples/jindivik_acls_landing_test.cpp)
 // and benchmarks/landing_bench.cpp.
+#include "easy/components/arresting/arresting_gear.hpp"
 #include "easy/components/blocks/force_moment_sum.hpp"
 #include "easy/components/blocks/limited_integrator.hpp"
 #include "easy/components/blocks/multiply_add.hpp"
@@ -42,8 +47,9 @@ using landing_model = easy::model<
     easy::instance<"pla_cmd", easy::signal_source>, easy::instance<"valve_cmd", easy::signal_source>,
     easy::instance<"inlet", easy::flow_restriction>, easy::instance<"duct", easy::duct>,
     easy::instance<"valve", easy::duct_valve>, easy::instance<"fan", easy::turbofan>,
-    easy::instance<"tk", easy::trunk_inelastic>, easy::instance<"fsum", easy::force_moment_sum_2>,
-    easy::instance<"pos", easy::limited_integrator>,
+    easy::instance<"tk", easy::trunk_inelastic>, easy::instance<"fsum", easy::force_moment_sum_3>,
+    easy::instance<"pos", easy::limited_integrator>, easy::instance<"pos_y", easy::limited_integrator>,
+    easy::instance<"gear", easy::arresting_gear>,
     easy::instance<"pt_abs", easy::multiply_add>, easy::external<"de_trim", "deg">,
     easy::external<"course", "deg">, easy::external<"course_band", "deg", 2.0>,
     easy::external<"p_amb", "psia", 14.696>, easy::external<"t_amb", "degR", 518.67>,
@@ -61,6 +67,9 @@ using landing_model = easy::model<
     easy::connect<"tk.fx", "fsum.fx2">, easy::connect<"tk.fy", "fsum.fy2">,
     easy::connect<"tk.fz", "fsum.fz2">, easy::connect<"tk.mx", "fsum.mx2">,
     easy::connect<"tk.my", "fsum.my2">, easy::connect<"tk.mz", "fsum.mz2">,
+    easy::connect<"gear.fx", "fsum.fx3">, easy::connect<"gear.fy", "fsum.fy3">,
+    easy::connect<"gear.fz", "fsum.fz3">, easy::connect<"gear.tx", "fsum.mx3">,
+    easy::connect<"gear.ty", "fsum.my3">, easy::connect<"gear.tz", "fsum.mz3">,
     easy::connect<"fsum.fx", "ol.fx_ext">, easy::connect<"fsum.fz", "ol.fz_ext">,
     easy::connect<"fsum.my", "ol.ty_ext">,
     // lateral forces
@@ -114,7 +123,12 @@ using landing_model = easy::model<
     easy::connect<"rb.pit", "tk.pit">, easy::connect<"rb.pitd", "tk.pitd">,
     easy::connect<"rb.rol", "tk.rol">, easy::connect<"rb.rold", "tk.rold">,
     easy::connect<"rb.xd", "pos.fin">, easy::connect<"pos.fo", "tk.x">,
-    easy::connect<"rb.xd", "tk.u">>;
+    easy::connect<"rb.xd", "tk.u">,
+    // arresting gear: the hook's runway position and velocity, the body's attitude
+    easy::connect<"rb.yd", "pos_y.fin">, easy::connect<"pos.fo", "gear.x">,
+    easy::connect<"pos_y.fo", "gear.y">, easy::connect<"rb.xd", "gear.xd">,
+    easy::connect<"rb.yd", "gear.yd">, easy::connect<"rb.rol", "gear.rol">,
+    easy::connect<"rb.pit", "gear.pit">, easy::connect<"rb.yaw", "gear.yaw">>;
 
 using landing_system = easy::system<landing_model>;
 

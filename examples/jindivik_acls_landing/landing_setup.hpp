@@ -9,7 +9,15 @@
 //              flare_time and the power lever goes to its idle setting
 //   touchdown  the first trunk contact: tk.a_fp (footprint area) rises through 1e-4 ft²
 //   slide-out  on the cushion, runway friction at the footprints
+//   engage     (arrestment on) the hook reaches the pendant: gear.hook_to_pendant falls through
+//              0; the arresting gear AS latches the engagement and pulls from then on
 //   stop       the runway speed rb.xd falls through stop_speed (terminal)
+//
+// Arrestment. The pendant lies across the runway pendant_distance beyond the threshold, the
+// point where the trimmed glide path passes 50 ft (x = (approach_height - 50) rb.xd / rb.zd of
+// the trimmed approach, runway x = 0 at the start). Off, the pendant is at off_pendant_x (far
+// beyond any runway) and the engagement event is not declared: the gear never engages, its
+// force is exactly zero and its states do not move.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -29,6 +37,8 @@ namespace landing {
 
 using jindivik::knot;
 inline constexpr double g0 = easy::detail::standard_gravity_ft_s2;  // ft/s^2
+/// The pendant's station when arrestment is off: beyond any runway [ft].
+inline constexpr double off_pendant_x = 1e9;
 
 /// The run's parameters: defaults in jindivik_acls.json ("run"), overridden on the command line.
 struct run_options {
@@ -38,7 +48,8 @@ struct run_options {
   double wind = 15;             ///< headwind at 50 ft [kt] (-10 .. 40; negative: tailwind)
   double turbulence = 0;        ///< W20 of MIL-F-8785C [kt] (0: calm .. 60)
   int seed = 11;                ///< first seed of the four white noises (>= 1)
-  bool arrestment = false;      ///< arresting gear (not fitted in this model: must be false)
+  bool arrestment = false;      ///< arresting gear AS on (pendant across the runway) or off
+  double pendant_distance = 1500;  ///< pendant beyond the threshold (50 ft point) [ft] (> 0 .. 10,000)
   double approach_height = 200; ///< c.g. height at the start [ft] (50 .. 2000)
   double flare_height = 20;     ///< c.g. height where the flare starts [ft] (> 0)
   double flare_pitch = 2;       ///< pitch-reference increase in the flare [deg] (0 .. 10)
@@ -112,8 +123,8 @@ inline void validate(const run_options& o) {
   need(o.wind >= -10 && o.wind <= 40, "wind", o.wind, "must be in [-10, 40] kt");
   need(o.turbulence >= 0 && o.turbulence <= 60, "turbulence", o.turbulence, "must be in [0, 60] kt");
   need(o.seed >= 1, "seed", o.seed, "must be at least 1");
-  need(!o.arrestment, "arrestment", o.arrestment ? 1 : 0,
-       "the arresting gear is not fitted to this landing model (see docs/landing.md)");
+  need(o.pendant_distance > 0 && o.pendant_distance <= 10000, "pendant_distance", o.pendant_distance,
+       "must be in (0, 10000] ft beyond the threshold");
   need(o.approach_height >= 50 && o.approach_height <= 2000, "approach_height", o.approach_height,
        "must be in [50, 2000] ft");
   need(o.flare_height > 0 && o.flare_height < o.approach_height, "flare_height", o.flare_height,
@@ -137,7 +148,12 @@ inline landing_data read_data(const std::string& flight_path, const std::string&
   o.wind = number(a, "run", "wind", "kt");
   o.turbulence = number(a, "run", "turbulence", "kt");
   o.seed = static_cast<int>(number(a, "run", "seed", "-"));
-  o.arrestment = number(a, "run", "arrestment", "-") != 0;
+  const double arrest = number(a, "run", "arrestment", "-");
+  if (arrest != 0 && arrest != 1)
+    throw easy::data_error("jindivik_acls data: run.arrestment = " + easy::detail::format_number(arrest) +
+                           ": must be 0 (off) or 1 (on)");
+  o.arrestment = arrest == 1;
+  o.pendant_distance = number(a, "run", "pendant_distance", "ft");
   o.approach_height = number(a, "run", "approach_height", "ft");
   o.flare_height = number(a, "run", "flare_height", "ft");
   o.flare_pitch = number(a, "run", "flare_pitch", "deg");
@@ -248,6 +264,12 @@ inline void configure(landing_system& sys, const landing_data& d, const run_opti
   sys.set_params<"valve_cmd">({easy::time_function::constant(number(a, "fan_maps", "valve_opening", "deg"))});
   sys.set_params<"pt_abs">({.c1 = 1.0 / 144, .c2 = sys.input("p_amb")});
   sys.set_params<"pos">({.gain = 1, .upper = 1e9, .lower = -1e9, .limit_gain = 0});
+  sys.set_params<"pos_y">({.gain = 1, .upper = 1e9, .lower = -1e9, .limit_gain = 0});
+  // the arresting gear's hardware comes with "parameters" (gear.*); its pendant is placed by
+  // run_landing once the approach is trimmed (off: beyond the runway)
+  auto gear = sys.params<"gear">();
+  gear.pendant_x = off_pendant_x;
+  sys.set_params<"gear">(gear);
 }
 
 /// The trimmed approach: the bare airframe on the glide slope (jindivik::trim_airframe), then the
@@ -301,19 +323,39 @@ struct landing_summary {
   double slide_out_distance = NAN;  ///< ft, touchdown to stop
   double stopping_distance = NAN;   ///< ft, from the 50 ft c.g. height to stop
   double pitch_min = NAN, pitch_max = NAN, roll_max = NAN;  ///< deg, over the run
+  // arrestment (NAN when off or not engaged)
+  double pendant_x = NAN;        ///< runway station of the pendant [ft] (x = 0 at the start)
+  double t_engage = NAN;         ///< hook engages the pendant [s]
+  double engage_speed = NAN;     ///< ground speed at engagement [ft/s]
+  double peak_hook_load = NAN;   ///< largest horizontal hook load [lb]
+  double arrest_runout = NAN;    ///< c.g. travel from engagement to the stop [ft]
+  double arrest_energy = NAN;    ///< energy taken by the gear, engagement to the end [ft*lb]
   bool stopped = false;
   std::vector<std::string> exceedances{};
 };
 
-/// The signals the example records (and the test's energy bookkeeping uses).
-inline std::vector<std::string> recorded_signals() {
-  return {"rb.h",      "pos.fo",    "rb.xd",     "rb.zd",     "va.vt",     "va.alpha", "rb.pit",
+/// The signals the example records (and the test's energy bookkeeping uses); with arrestment,
+/// the gear's loads and energy too.
+inline std::vector<std::string> recorded_signals(bool arrestment = false) {
+  std::vector<std::string> s{"rb.h",      "pos.fo",    "rb.xd",     "rb.zd",     "va.vt",     "va.alpha", "rb.pit",
           "rb.rol",    "rb.yaw",    "pit_cmd.y", "de.fo",     "eng.thrust", "ol.wdot", "ol.udot",
           "dl.vdot",   "ol.ty",     "dl.tx",     "dl.tz",     "rb.u",      "rb.v",     "rb.w",
           "rb.p",      "rb.q",      "rb.r",      "tk.pt",     "tk.pc",     "fan.p1",   "eng.p_bleed",
           "fan.w3",    "tk.w_jet",  "tk.w_leak", "tk.w_perf", "tk.a_fp",   "tk.a_c",   "tk.lift",
           "tk.fx",     "tk.fy",     "tk.fz",     "tk.mx",     "tk.my",     "tk.mz",    "tk.vt_rate",
           "tk.vc_rate", "wind.ut",  "wind.wt"};
+  if (arrestment)
+    for (const char* n : {"gear.fx", "gear.fy", "gear.fz", "gear.tx", "gear.ty", "gear.tz", "gear.hook_load",
+                          "gear.energy_absorbed", "gear.hook_to_pendant"})
+      s.emplace_back(n);
+  return s;
+}
+
+/// The threshold: where the trimmed glide path (the system's initial state) passes 50 ft [ft of
+/// runway x, x = 0 at the start].
+inline double threshold_x(const landing_system& sys, const run_options& o) {
+  const auto& x0 = sys.initial_state();
+  return (o.approach_height - 50) * sys.value("rb.xd", x0, 0) / sys.value("rb.zd", x0, 0);
 }
 
 struct landing_run {
@@ -331,6 +373,13 @@ inline landing_run run_landing(landing_system& sys, const landing_data& d, const
       {.signal = "tk.a_fp", .direction = easy::crossing::rising, .level = 1e-4, .name = "touchdown"},
       {.signal = "rb.xd", .direction = easy::crossing::falling, .level = o.stop_speed, .terminal = true,
        .name = "stop"}};
+  if (o.arrestment) {
+    auto gear = sys.params<"gear">();
+    gear.pendant_x = threshold_x(sys, o) + o.pendant_distance;
+    sys.set_params<"gear">(gear);
+    events.push_back({.signal = "gear.hook_to_pendant", .direction = easy::crossing::falling, .level = 0,
+                      .name = "engage"});
+  }
   bool flared = false;
   auto handler = [&](const easy::event_record& e, landing_system& s, auto&) {
     if (e.name == "flare" && !flared) {
@@ -345,7 +394,7 @@ inline landing_run run_landing(landing_system& sys, const landing_data& d, const
   out.sim = easy::simulate<easy::with_stiff>(
       sys,
       {.t1 = o.t_max, .method = method, .dt = 1e-3, .rtol = 1e-6, .atol = 1e-6,
-       .max_dt = 0.05, .print_interval = print_interval, .record = recorded_signals(), .events = events,
+       .max_dt = 0.05, .print_interval = print_interval, .record = recorded_signals(o.arrestment), .events = events,
        .event_tol = 1e-8},
       handler);
   auto& s = out.summary;
@@ -353,6 +402,7 @@ inline landing_run run_landing(landing_system& sys, const landing_data& d, const
     if (e.name == "flare" && std::isnan(s.t_flare)) s.t_flare = e.time;
     if (e.name == "touchdown" && std::isnan(s.t_touchdown)) s.t_touchdown = e.time;
     if (e.name == "stop") s.t_stop = e.time, s.stopped = true;
+    if (e.name == "engage" && std::isnan(s.t_engage)) s.t_engage = e.time;
   }
   const auto& h = out.sim.history;
   const auto& t = h.time();
@@ -384,6 +434,14 @@ inline landing_run run_landing(landing_system& sys, const landing_data& d, const
         break;
       }
   }
+  if (o.arrestment) s.pendant_x = sys.parameter("gear.pendant_x");
+  if (!std::isnan(s.t_engage)) {
+    s.engage_speed = h.value_at(s.t_engage, "rb.xd");
+    s.arrest_runout = h.final("pos.fo") - h.value_at(s.t_engage, "pos.fo");
+    s.arrest_energy = h.final("gear.energy_absorbed");
+    const auto& load = h.column("gear.hook_load");
+    s.peak_hook_load = *std::max_element(load.begin(), load.end());
+  }
   const auto &pit = h.column("rb.pit"), &rol = h.column("rb.rol");
   s.pitch_min = *std::min_element(pit.begin(), pit.end());
   s.pitch_max = *std::max_element(pit.begin(), pit.end());
@@ -400,6 +458,8 @@ inline landing_run run_landing(landing_system& sys, const landing_data& d, const
   over(s.roll_max > L.roll, "roll attitude " + easy::detail::format_number(s.roll_max) + " > " + easy::detail::format_number(L.roll) + " deg");
   over(!s.stopped, "no stop within t_max");
   over(std::isnan(s.t_touchdown), "no touchdown");
+  over(o.arrestment && std::isnan(s.t_engage), "arrestment on, but the hook did not reach the pendant");
+  over(s.t_engage < s.t_touchdown, "the hook engaged the pendant before touchdown (in the air)");
   return out;
 }
 

@@ -51,11 +51,19 @@ prepared prepare(double sink_rate, double turbulence, double stop_speed = 0) {
 struct LandingTest : ::testing::Test {
   static inline prepared* base = nullptr;
   static inline landing::landing_run* run = nullptr;
+  static inline prepared* arrested_base = nullptr;  // the same landing, arrestment on
+  static inline landing::landing_run* arrested = nullptr;
   static void SetUpTestSuite() {
     base = new prepared(prepare(8.0, 0.0));
+    arrested_base = new prepared(*base);  // the trimmed approach, before the run changes the system
+    arrested_base->opt.arrestment = true;
     run = new landing::landing_run(landing::run_landing(base->sys, base->data, base->opt, base->fp, 0.002));
+    arrested = new landing::landing_run(
+        landing::run_landing(arrested_base->sys, arrested_base->data, arrested_base->opt, arrested_base->fp, 0.002));
   }
   static void TearDownTestSuite() {
+    delete arrested;
+    delete arrested_base;
     delete run;
     delete base;
   }
@@ -70,15 +78,27 @@ TEST_F(LandingTest, PhasesHappenInOrder) {
   EXPECT_GT(s.stopping_distance, s.slide_out_distance);
 }
 
-// From touchdown to stop, with the loads, velocities and rates recorded every 2 ms and
-// integrated by the trapezoidal rule.
-TEST_F(LandingTest, EnergyBookkeepingFromTouchdownToStop) {
-  const auto& h = run->sim.history;
+/// The work of every load on the body from touchdown to stop, with the loads, velocities and
+/// rates recorded every 2 ms and integrated by the trapezoidal rule.
+struct energy_budget {
+  double de = 0;          ///< change of kinetic + potential energy [ft*lb]
+  double ke0 = 0;         ///< translational kinetic energy at touchdown [ft*lb]
+  double total = 0;       ///< work of all applied loads (m a . v + M . omega)
+  double trunk = 0;       ///< work of the trunk's loads
+  double air = 0;         ///< work done on the trunk and cushion air, p dV (a loss when > 0)
+  double friction = 0;    ///< footprint friction work (a loss, > 0)
+  double gear = 0;        ///< work of the hook load on the body (translation + rotation)
+  double gear_rotation = 0;  ///< its share through the body's rotation (M . omega)
+  double arrest = 0;      ///< energy taken by the arresting gear (its energy_absorbed, > 0)
+};
+
+energy_budget energy_from_touchdown_to_stop(const prepared& pr, const landing::landing_run& run) {
+  const auto& h = run.sim.history;
   const auto& t = h.time();
-  const double m = base->sys.parameter("ol.mass");
-  const double ixx = base->sys.parameter("rb.xxi"), iyy = base->sys.parameter("rb.yyi"),
-               izz = base->sys.parameter("rb.zzi"), ixz = base->sys.parameter("rb.xzi");
-  const double mu = base->sys.parameter("tk.friction"), us = base->sys.parameter("tk.friction_speed");
+  const double m = pr.sys.parameter("ol.mass");
+  const double ixx = pr.sys.parameter("rb.xxi"), iyy = pr.sys.parameter("rb.yyi"),
+               izz = pr.sys.parameter("rb.zzi"), ixz = pr.sys.parameter("rb.xzi");
+  const double mu = pr.sys.parameter("tk.friction"), us = pr.sys.parameter("tk.friction_speed");
   auto col = [&](const char* n) { return &h.column(n); };
   const auto *u = col("rb.u"), *v = col("rb.v"), *w = col("rb.w"), *p = col("rb.p"), *q = col("rb.q"),
              *r = col("rb.r"), *hh = col("rb.h"), *ud = col("ol.udot"), *vd = col("dl.vdot"),
@@ -87,6 +107,12 @@ TEST_F(LandingTest, EnergyBookkeepingFromTouchdownToStop) {
              *my = col("tk.my"), *mz = col("tk.mz"), *pt = col("tk.pt"), *pc = col("tk.pc"),
              *vtr = col("tk.vt_rate"), *vcr = col("tk.vc_rate"), *lift = col("tk.lift"),
              *ac = col("tk.a_c"), *xd = col("rb.xd");
+  const bool arrested = pr.opt.arrestment;
+  const std::vector<double>* g[6] = {};
+  if (arrested) {
+    const char* names[6] = {"gear.fx", "gear.fy", "gear.fz", "gear.tx", "gear.ty", "gear.tz"};
+    for (int i = 0; i < 6; ++i) g[i] = col(names[i]);
+  }
   auto energy = [&](std::size_t k) {
     const double P = (*p)[k] * rad, Q = (*q)[k] * rad, R = (*r)[k] * rad;
     return 0.5 * m * ((*u)[k] * (*u)[k] + (*v)[k] * (*v)[k] + (*w)[k] * (*w)[k]) +
@@ -100,36 +126,102 @@ TEST_F(LandingTest, EnergyBookkeepingFromTouchdownToStop) {
     return (*fx)[k] * (*u)[k] + (*fy)[k] * (*v)[k] + (*fz)[k] * (*w)[k] +
            ((*mx)[k] * (*p)[k] + (*my)[k] * (*q)[k] + (*mz)[k] * (*r)[k]) * rad;
   };
+  auto p_gear_rotation = [&](std::size_t k) {
+    return arrested ? ((*g[3])[k] * (*p)[k] + (*g[4])[k] * (*q)[k] + (*g[5])[k] * (*r)[k]) * rad : 0.0;
+  };
+  auto p_gear = [&](std::size_t k) {
+    return arrested ? (*g[0])[k] * (*u)[k] + (*g[1])[k] * (*v)[k] + (*g[2])[k] * (*w)[k] + p_gear_rotation(k)
+                    : 0.0;
+  };
   auto p_air = [&](std::size_t k) { return -((*pt)[k] * (*vtr)[k] + (*pc)[k] * (*vcr)[k]); };
   auto p_friction = [&](std::size_t k) {
     const double x = (*xd)[k];
     return mu * ((*lift)[k] - (*pc)[k] * (*ac)[k]) * x * x / std::sqrt(x * x + us * us);
   };
-  const double t0 = run->summary.t_touchdown, t1 = run->summary.t_stop;
+  const double t0 = run.summary.t_touchdown, t1 = run.summary.t_stop;
   std::size_t k0 = 0;
   while (t[k0] < t0) ++k0;
-  double w_total = 0, w_trunk = 0, w_air = 0, w_friction = 0;
+  energy_budget b;
   std::size_t k1 = k0;
+  auto trapezoid = [&](double& sum, auto&& f, std::size_t k) { sum += 0.5 * (t[k] - t[k - 1]) * (f(k) + f(k - 1)); };
   for (std::size_t k = k0 + 1; k < t.size() && t[k] <= t1; ++k) {
-    const double dt = t[k] - t[k - 1];
-    w_total += 0.5 * dt * (p_total(k) + p_total(k - 1));
-    w_trunk += 0.5 * dt * (p_trunk(k) + p_trunk(k - 1));
-    w_air += 0.5 * dt * (p_air(k) + p_air(k - 1));
-    w_friction += 0.5 * dt * (p_friction(k) + p_friction(k - 1));
+    trapezoid(b.total, p_total, k);
+    trapezoid(b.trunk, p_trunk, k);
+    trapezoid(b.air, p_air, k);
+    trapezoid(b.friction, p_friction, k);
+    trapezoid(b.gear, p_gear, k);
+    trapezoid(b.gear_rotation, p_gear_rotation, k);
     k1 = k;
   }
-  const double e0 = energy(k0), e1 = energy(k1), ke0 = 0.5 * m * (*u)[k0] * (*u)[k0];
-  std::printf("touchdown -> stop: dE = %.6g ft*lb; work: all loads %.6g, trunk %.6g (air %.6g, friction %.6g), "
-              "aerodynamics and thrust %.6g\n",
-              e1 - e0, w_total, w_trunk, -w_air, -w_friction, w_total - w_trunk);
+  b.air = -b.air;  // work done by the air on the trunk -> work done on the air
+  if (arrested) b.arrest = h.column("gear.energy_absorbed")[k1] - h.column("gear.energy_absorbed")[k0];
+  b.de = energy(k1) - energy(k0);
+  b.ke0 = 0.5 * m * (*u)[k0] * (*u)[k0];
+  std::printf("touchdown -> stop: dE = %.7g ft*lb; work: all loads %.7g, trunk %.7g (air %.7g, friction %.7g), "
+              "hook %.7g (of which rotation %.4g; the gear absorbed %.7g), aerodynamics and thrust %.7g\n",
+              b.de, b.total, b.trunk, -b.air, -b.friction, b.gear, b.gear_rotation, b.arrest,
+              b.total - b.trunk - b.gear);
+  return b;
+}
+
+void expect_energy_balance(const energy_budget& b) {
   // The body's energy balance: the trapezoidal error of 2 ms samples over loads that change in
   // tens of ms is far below 0.2 % of the touchdown kinetic energy.
-  EXPECT_NEAR(e1 - e0, w_total, 2e-3 * ke0);
+  EXPECT_NEAR(b.de, b.total, 2e-3 * b.ke0);
   // The trunk's work splits into the work on its air (p dV of both chambers) and the friction;
   // 1 % of the trunk's work covers the trapezoidal error and the second-order neglect of the
-  // section shape's change with the pressure ratio (docs/cushion.md).
-  EXPECT_NEAR(w_trunk, -w_air - w_friction, 1e-2 * std::abs(w_trunk));
-  EXPECT_GT(w_friction, 0);  // friction only takes energy out
+  // section shape's change with the pressure ratio (docs/cushion.md). The data set has no trunk
+  // damping (TK's damping table is empty), so no damping term.
+  EXPECT_NEAR(b.trunk, -b.air - b.friction, 1e-2 * std::abs(b.trunk));
+  EXPECT_GT(b.friction, 0);  // friction only takes energy out
+  // The hook's translational work equals minus the energy the gear took (its brake, cable and
+  // tape energies, AS's energy_absorbed; the gear moves the hook with the c.g. velocity), and
+  // its rotational work M . omega is what AS leaves out: 1 % of the gear's energy covers the
+  // trapezoidal error over the kink wave's tension step.
+  EXPECT_NEAR(b.gear - b.gear_rotation, -b.arrest, 1e-2 * std::abs(b.arrest) + 1.0);
+  // The balance in the terms: the kinetic + potential energy lost equals the friction,
+  // pneumatic (p dV) and arrestment losses less the work of aerodynamics and thrust (the rest of
+  // the loads) and the hook's rotational work, within the body check's 0.2 % of the touchdown
+  // kinetic energy plus the two component checks' tolerances.
+  const double aero_thrust = b.total - b.trunk - b.gear;
+  EXPECT_NEAR(-b.de, b.friction + b.air + b.arrest - aero_thrust - b.gear_rotation,
+              2e-3 * b.ke0 + 1e-2 * (std::abs(b.trunk) + b.arrest));
+}
+
+TEST_F(LandingTest, EnergyBookkeepingFromTouchdownToStop) {
+  const auto b = energy_from_touchdown_to_stop(*base, *run);
+  expect_energy_balance(b);
+  EXPECT_EQ(b.arrest, 0.0);  // arrestment off
+}
+
+// The same landing with the arresting gear: the hook engages on the cushion, the energy
+// bookkeeping holds with the gear's share, and the aircraft stops in a shorter distance.
+TEST_F(LandingTest, ArrestedLandingEnergyAndStoppingDistance) {
+  const auto& s = arrested->summary;
+  const auto& f = run->summary;
+  ASSERT_TRUE(s.stopped);
+  ASSERT_FALSE(std::isnan(s.t_engage));
+  std::printf("arrested: touchdown %.3f s, engaged %.3f s at %.2f ft/s, peak hook load %.0f lb, runout %.1f ft, "
+              "stopping distance %.1f ft (%.1f without), stop %.3f s (%.3f)\n",
+              s.t_touchdown, s.t_engage, s.engage_speed, s.peak_hook_load, s.arrest_runout, s.stopping_distance,
+              f.stopping_distance, s.t_stop, f.t_stop);
+  EXPECT_GT(s.t_engage, s.t_touchdown);  // on the cushion, not in the air
+  EXPECT_LT(s.t_engage, s.t_stop);
+  // up to the engagement the landing is the unarrested one (same model, zero gear load; the
+  // runs differ only by the engagement event's function, which does not move the steps): the
+  // touchdown agrees to the event tolerance (1e-8 s); 1 ms of margin
+  EXPECT_NEAR(s.t_touchdown, f.t_touchdown, 1e-3);
+  EXPECT_NEAR(s.pendant_x - landing::threshold_x(arrested_base->sys, arrested_base->opt),
+              arrested_base->opt.pendant_distance, 1e-9);
+  EXPECT_LT(s.stopping_distance, f.stopping_distance);
+  EXPECT_LT(s.slide_out_distance, f.slide_out_distance);
+  EXPECT_GT(s.peak_hook_load, 0.0);
+  const auto b = energy_from_touchdown_to_stop(*arrested_base, *arrested);
+  expect_energy_balance(b);
+  EXPECT_GT(b.arrest, 0.0);
+  // nothing absorbed before touchdown: the budget's share is all the gear took (to the last
+  // recorded row at or before the stop; 0.1 % covers the hook's power there, at 1.7 ft/s)
+  EXPECT_NEAR(b.arrest, s.arrest_energy, 1e-3 * s.arrest_energy);
 }
 
 // After the stop, 15 s more at idle: the state settles on the static equilibrium that trim
@@ -247,8 +339,11 @@ TEST(JindivikAclsLanding, BadOptionsAreNamedErrors) {
   b.seed = 0;
   expect_named(b, "seed");
   b = o;
+  b.pendant_distance = 0;
+  expect_named(b, "pendant_distance");
+  b = o;
   b.arrestment = true;
-  expect_named(b, "arrestment");
+  EXPECT_NO_THROW(landing::validate(b));
   EXPECT_NO_THROW(landing::validate(o));
 }
 
