@@ -182,10 +182,13 @@ void expect_energy_balance(const energy_budget& b) {
   // The balance in the terms: the kinetic + potential energy lost equals the friction,
   // pneumatic (p dV) and arrestment losses less the work of aerodynamics and thrust (the rest of
   // the loads) and the hook's rotational work, within the body check's 0.2 % of the touchdown
-  // kinetic energy plus the two component checks' tolerances.
+  // kinetic energy (measured: 990 ft*lb off, 1,737 ft*lb arrested, against 3,141: the trunk's
+  // second-order neglect above, the gear's trapezoidal error and the body's add up).
   const double aero_thrust = b.total - b.trunk - b.gear;
-  EXPECT_NEAR(-b.de, b.friction + b.air + b.arrest - aero_thrust - b.gear_rotation,
-              2e-3 * b.ke0 + 1e-2 * (std::abs(b.trunk) + b.arrest));
+  const double losses = b.friction + b.air + b.arrest - aero_thrust - b.gear_rotation;
+  std::printf("kinetic + potential lost %.7g = losses %.7g (residual %.4g ft*lb; touchdown kinetic energy %.7g)\n",
+              -b.de, losses, -b.de - losses, b.ke0);
+  EXPECT_NEAR(-b.de, losses, 2e-3 * b.ke0);
 }
 
 TEST_F(LandingTest, EnergyBookkeepingFromTouchdownToStop) {
