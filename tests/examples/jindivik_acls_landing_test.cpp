@@ -4,6 +4,9 @@
 //     energy equals the work of all applied loads, and the trunk's share of that work equals
 //     minus (the work done on the trunk and cushion air + the friction work), both integrated
 //     from the recorded loads, velocities, pressures and volume rates;
+//   - the same landing with the arresting gear AS: the hook's work equals minus the gear's
+//     absorbed energy, kinetic + potential lost = friction + p dV + arrestment - aerodynamic and
+//     thrust work - the hook's rotational work, and the stopping distance is shorter;
 //   - the settled state on the cushion equals the static equilibrium found by easy::trim, and
 //     that equilibrium has no growing mode other than the slow runway-speed root (linearize +
 //     modal_analysis: the self-excited heave and pitch of docs/landing.md are gone);
@@ -17,6 +20,7 @@
 #include <string>
 #include <utility>
 #include <cstdio>
+#include <fstream>
 #include <vector>
 
 #include "easy/analysis/modal.hpp"
@@ -347,6 +351,21 @@ TEST(JindivikAclsLanding, BadOptionsAreNamedErrors) {
   b = o;
   b.arrestment = true;
   EXPECT_NO_THROW(landing::validate(b));
+  // the JSON's run.arrestment is 0 or 1
+  auto acls = easy::read_json_file(JINDIVIK_ACLS_DATA);
+  acls["run"]["arrestment"]["value"] = 2;
+  const std::string path = ::testing::TempDir() + "jindivik_acls_bad_arrestment.json";
+  {
+    std::ofstream f(path);
+    f << acls.dump();
+  }
+  try {
+    (void)landing::read_data(JINDIVIK_DATA, path);
+    ADD_FAILURE() << "run.arrestment = 2 accepted";
+  } catch (const easy::data_error& e) {
+    EXPECT_NE(std::string(e.what()).find("run.arrestment"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
   EXPECT_NO_THROW(landing::validate(o));
 }
 
