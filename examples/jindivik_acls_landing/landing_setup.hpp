@@ -48,6 +48,14 @@ struct run_options {
   double t_max = 150;           ///< longest run [s] (> 0)
 };
 
+/// Hold time of the four turbulence white noises (RA) in a turbulent landing [s]. Every new
+/// sample is a discrete update that restarts the stiff integrator (order 1, a fresh Jacobian):
+/// jindivik_flight's fixed step, 0.01 s, made a turbulent landing ~6x dearer than a calm one.
+/// 0.05 s is the run's max_dt, so the samples cost no extra steps; the held noise's spectrum is
+/// flat times sinc²(ω·DT/2) (white_noise.hpp): -1 % at 7 rad/s, -2.5 % at 11 rad/s, -8 % at
+/// 20 rad/s (= 1/DT), above the airframe's short period.
+inline constexpr double noise_hold_time = 0.05;
+
 /// Limits the summary checks (jindivik_acls.json "limits").
 struct landing_limits {
   double trunk_pressure = 0;  ///< psfg
@@ -82,6 +90,21 @@ void scale_inertias(System& sys, double scale) {
   rb.zzi *= scale;
   rb.xzi *= scale;
   sys.template set_params<"rb">(rb);
+}
+
+/// The weight [lb]: mass in OL and DL, inertias scaled with it (radii of gyration held).
+template <class System>
+void set_weight(System& sys, double weight) {
+  const double mass = weight / g0, scale = mass / sys.parameter("ol.mass");
+  sys.set_parameter("ol.mass", mass);
+  sys.set_parameter("dl.mass", mass);
+  scale_inertias(sys, scale);
+}
+/// The headwind at 50 ft [kt] (negative: a tailwind, the shear blowing from the south).
+template <class System>
+void set_wind(System& sys, double wind) {
+  sys.set_parameter("shear.w_ref", std::abs(wind) * knot);
+  sys.set_parameter("shear.wind_from", wind >= 0 ? 0.0 : 180.0);
 }
 
 inline easy::table1d table1d(const nlohmann::json& data, const std::string& name) {
@@ -217,19 +240,14 @@ inline void configure(landing_system& sys, const landing_data& d, const run_opti
   const auto& a = d.acls;
   using detail::number;
   jindivik::configure_flight(sys, d.flight);
-  // weight: mass in OL and DL, inertias scaled with it (radii of gyration held)
-  const double mass = o.weight / g0, scale = mass / sys.parameter("ol.mass");
-  sys.set_parameter("ol.mass", mass);
-  sys.set_parameter("dl.mass", mass);
-  detail::scale_inertias(sys, scale);
-  sys.set_parameter("shear.w_ref", std::abs(o.wind) * knot);
-  sys.set_parameter("shear.wind_from", o.wind >= 0 ? 0.0 : 180.0);
+  detail::set_weight(sys, o.weight);
+  detail::set_wind(sys, o.wind);
   sys.set_parameter("gust.w20", o.turbulence * knot);
   int seed = o.seed;
   for (const char* n : {"n_u", "n_v", "n_w", "n_p"}) {
     sys.set_parameter(std::string(n) + ".seed", seed++);
     // calm: hold the (unused) noise for the whole run, so that it makes no discrete updates
-    sys.set_parameter(std::string(n) + ".dt", o.turbulence > 0 ? jindivik::step : 1e4);
+    sys.set_parameter(std::string(n) + ".dt", o.turbulence > 0 ? noise_hold_time : 1e4);
   }
   // engine bleed air
   auto engine = sys.params<"eng">();
@@ -250,19 +268,19 @@ inline void configure(landing_system& sys, const landing_data& d, const run_opti
   sys.set_params<"pos">({.gain = 1, .upper = 1e9, .lower = -1e9, .limit_gain = 0});
 }
 
-/// The trimmed approach: the bare airframe on the glide slope (jindivik::trim_airframe), then the
-/// closed loop with the ACLS inflated (air supply and trunk pressures steady, out of ground
-/// contact), its trim elevator free. Returns the airframe trim.
-inline jindivik::flight_point trim_approach(landing_system& sys, const landing_data& d, const run_options& o) {
+namespace detail {
+/// The airframe trim at the options' weight, speed and glide slope, then one trim of the closed
+/// loop with the ACLS inflated from the system's current initial state (the airframe trim's
+/// body velocities and attitude written over it). Does not apply the result.
+inline auto trim_approach_once(landing_system& sys, const landing_data& d, const run_options& o,
+                               std::size_t max_iterations, jindivik::flight_point& fp) {
   easy::system<jindivik::airframe_model> air;
   jindivik::load(air, d.flight);
-  const double mass = o.weight / g0, scale = mass / air.parameter("ol.mass");
-  air.set_parameter("ol.mass", mass);
-  air.set_parameter("dl.mass", mass);
-  detail::scale_inertias(air, scale);
+  set_weight(air, o.weight);
   const double gamma = -std::asin(o.sink_rate / o.approach_speed) * easy::deg_per_rad;
-  const auto fp = jindivik::trim_airframe(air, o.approach_speed, o.approach_height, gamma);
-  jindivik::set_turbulence(sys, 0);
+  fp = jindivik::trim_airframe(air, o.approach_speed, o.approach_height, gamma);
+  set_weight(sys, o.weight);
+  set_wind(sys, o.wind);
   sys.set_params<"pit_cmd">({easy::time_function::constant(fp.pit)});
   sys.set_params<"pla_cmd">({easy::time_function::constant(fp.pla)});
   sys.set_initial("rb.u", fp.u);
@@ -270,11 +288,6 @@ inline jindivik::flight_point trim_approach(landing_system& sys, const landing_d
   sys.set_initial("rb.pit", fp.pit);
   sys.set_initial("rb.z", -o.approach_height);
   sys.set_input("de_trim", fp.de);
-  sys.set_initial("duct.p1", 40);
-  sys.set_initial("valve.p1", 35);
-  sys.set_initial("fan.p1", 30);
-  sys.set_initial("tk.pt", 100);
-  sys.set_initial("tk.pc", 20);
   easy::trim_spec spec;
   spec.hold("rb.z", -o.approach_height)
       .derivative("rb.z", o.sink_rate)
@@ -283,8 +296,81 @@ inline jindivik::flight_point trim_approach(landing_system& sys, const landing_d
       .hold("pos.x", 0.0)
       .unsteady("pos.x")
       .free("de_trim");
-  const auto r = easy::trim(sys, spec, {.tolerance = 1e-7});
-  r.require_converged();
+  return easy::trim(sys, spec, {.tolerance = 1e-7, .max_iterations = max_iterations});
+}
+
+/// Throws easy::trim_error "landing::trim_approach: no steady approach <where>: <the trim's
+/// message and residuals>" unless r converged.
+template <class Result>
+void require_trimmed(const Result& r, const std::string& where) {
+  try {
+    r.require_converged();
+  } catch (const easy::trim_error& e) {
+    throw easy::trim_error("landing::trim_approach: no steady approach " + where + ": " + e.what());
+  }
+}
+
+inline std::string approach_text(const run_options& o) {
+  using easy::detail::format_number;
+  return "weight " + format_number(o.weight) + " lb, approach speed " + format_number(o.approach_speed) +
+         " ft/s, sink rate " + format_number(o.sink_rate) + " ft/s, headwind " + format_number(o.wind) + " kt";
+}
+}  // namespace detail
+
+/// The trimmed approach: the bare airframe on the glide slope (jindivik::trim_airframe), then the
+/// closed loop with the ACLS inflated (air supply and trunk pressures steady, out of ground
+/// contact), its trim elevator free. Returns the airframe trim.
+///
+/// The closed-loop trim starts from fixed guesses of the air supply and trunk pressures; they
+/// are near the steady state of the data file's approach ("run" of jindivik_acls.json) but not
+/// of every dispersed one (landing_dispersion: 13 of 40 failed from them). When they do not
+/// converge, the trim continues from the data file's approach: weight, approach speed, sink rate
+/// and headwind move from its values to the requested ones in steps (4 at first, halved where
+/// one does not converge, at most 64), each trim starting from the previous steady state.
+/// Throws easy::trim_error naming the approach and how far the continuation came if it stalls.
+inline jindivik::flight_point trim_approach(landing_system& sys, const landing_data& d, const run_options& o) {
+  jindivik::set_turbulence(sys, 0);
+  sys.set_initial("duct.p1", 40);
+  sys.set_initial("valve.p1", 35);
+  sys.set_initial("fan.p1", 30);
+  sys.set_initial("tk.pt", 100);
+  sys.set_initial("tk.pc", 20);
+  jindivik::flight_point fp;
+  const auto start = sys.initial_state();
+  auto r = detail::trim_approach_once(sys, d, o, 40, fp);
+  const auto& n = d.run;
+  const bool nominal = o.weight == n.weight && o.approach_speed == n.approach_speed &&
+                       o.sink_rate == n.sink_rate && o.wind == n.wind;
+  if (!r.converged && !nominal) {
+    auto at = [&](double s) {
+      auto m = o;
+      m.weight = n.weight + s * (o.weight - n.weight);
+      m.approach_speed = n.approach_speed + s * (o.approach_speed - n.approach_speed);
+      m.sink_rate = n.sink_rate + s * (o.sink_rate - n.sink_rate);
+      m.wind = n.wind + s * (o.wind - n.wind);
+      return s >= 1 ? o : m;
+    };
+    sys.set_initial_state(start);
+    auto last = detail::trim_approach_once(sys, d, at(0), 100, fp);
+    detail::require_trimmed(last, "at the data file's " + detail::approach_text(at(0)) +
+                                      " (the continuation's start)");
+    double done = 0, step = 0.25;
+    while (done < 1) {
+      const double next = std::min(1.0, done + step);
+      last.apply(sys);
+      r = detail::trim_approach_once(sys, d, at(next), 100, fp);
+      if (r.converged) {
+        done = next;
+        last = r;
+        step = std::min(0.25, 2 * step);
+      } else if ((step /= 2) < 1.0 / 64) {
+        detail::require_trimmed(r, "at " + detail::approach_text(o) +
+                                       ": the continuation from the data file's approach stalled at " +
+                                       detail::approach_text(at(done)) + " and its next step");
+      }
+    }
+  }
+  detail::require_trimmed(r, "at " + detail::approach_text(o));
   r.apply(sys);
   jindivik::set_turbulence(sys, o.turbulence > 0 ? 1 : 0);
   return fp;

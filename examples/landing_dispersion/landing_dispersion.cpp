@@ -1,7 +1,8 @@
 // 1,000 dispersed Jindivik ACLS landings (issue 15): the landing of examples/jindivik_acls_landing
 // (trimmed approach, flare, touchdown on the air cushion, slide-out, stop) with a new turbulence
 // realisation and dispersed weight, approach speed, sink rate, headwind, turbulence intensity and
-// trunk jet discharge coefficient per run, on all cores (easy::monte_carlo).
+// trunk jet discharge coefficient per run, on all cores (easy::monte_carlo), or across MPI ranks
+// when built as landing_dispersion_mpi (easy::monte_carlo_mpi; `mpirun -np N`).
 //
 // The dispersions are illustrations, not a certified set (each a stated assumption):
 //   weight          normal 3,197 lb (the data file's), sd 150 lb, truncated to 2,600 .. 3,600 lb
@@ -13,7 +14,8 @@
 // Writes landing_dispersion.csv (one row per run: the draws and the results), the summary on
 // stdout, landing_dispersion_nz.png (histogram of the peak load factor), _scatter.png (peak load
 // factor against touchdown sink rate), _height.png (the first runs' height and their envelope).
-// Usage: landing_dispersion [runs = 1000] [threads = all cores]
+// The CSV also has each run's accepted steps and integrator restarts (its cost).
+// Usage: landing_dispersion [runs = 1000] [threads = all cores; under MPI: per rank, 1]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -24,6 +26,9 @@
 #include <vector>
 
 #include "easy/analysis/monte_carlo.hpp"
+#ifdef LANDING_DISPERSION_MPI
+#include "easy/analysis/monte_carlo_mpi.hpp"
+#endif
 #include "landing_setup.hpp"
 
 namespace {
@@ -68,13 +73,21 @@ struct run_landing_with_draws {
             s.slide_out_distance,
             s.stopping_distance,
             s.pitch_max,
-            static_cast<double>(s.exceedances.size())};
+            static_cast<double>(s.exceedances.size()),
+            static_cast<double>(r.sim.steps),
+            static_cast<double>(r.sim.restarts)};
   }
 };
 
 }  // namespace
 
 int main(int argc, char** argv) try {
+#ifdef LANDING_DISPERSION_MPI
+  easy::mpi_session mpi(argc, argv);
+  const bool root = mpi.rank() == 0;
+#else
+  const bool root = true;
+#endif
   const std::size_t runs = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 1000;
   const auto threads = static_cast<unsigned>(argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 0);
   const auto data = landing::read_data(JINDIVIK_DATA, JINDIVIK_ACLS_DATA);
@@ -87,14 +100,22 @@ int main(int argc, char** argv) try {
       .runs = runs,
       .outputs = {"weight", "approach_speed", "sink_rate", "wind", "w20", "cd_jet", "td_sink_rate",
                   "td_pitch", "nz_peak", "pt_peak", "pc_peak", "slide_out", "stopping_distance", "pitch_max",
-                  "exceedances"},
+                  "exceedances", "steps", "restarts"},
       .threads = threads};
   for (std::size_t i = 0; i < std::min<std::size_t>(runs, 10); ++i) spec.keep_histories.push_back(i);
+  if (!root) spec.progress = {};
   const auto start = std::chrono::steady_clock::now();
+#ifdef LANDING_DISPERSION_MPI
+  const auto result = easy::monte_carlo_mpi(proto, spec, run_landing_with_draws{data, cd_jet});
+  if (!root) return 0;
+  std::printf("%d MPI ranks, %u threads each\n", mpi.size(), threads > 0 ? threads : 1);
+#else
   const auto result = easy::monte_carlo(proto, spec, run_landing_with_draws{data, cd_jet});
+  std::printf("%u threads\n", easy::detail::thread_count(threads));
+#endif
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%zu landings on %u threads in %.1f s wall: %.0f landings per hour\n\n", runs,
-              easy::detail::thread_count(threads), seconds, static_cast<double>(runs) / seconds * 3600);
+  std::printf("%zu landings in %.1f s wall: %.0f landings per hour\n\n", runs, seconds,
+              static_cast<double>(runs) / seconds * 3600);
   std::printf("%s", result.summary_text().c_str());
 
   const auto nz = result.summary("nz_peak");

@@ -9,6 +9,8 @@
 //     modal_analysis: the self-excited heave and pitch of docs/landing.md are gone);
 //   - a steeper approach touches down faster and loads the airframe more;
 //   - a golden summary (calm air: the seed does not enter);
+//   - the approach trims at corners of examples/landing_dispersion's dispersion box (weight,
+//     approach speed, sink rate, headwind), where the fixed initial guesses do not converge;
 //   - bad options are named errors.
 #include <gtest/gtest.h>
 
@@ -222,6 +224,48 @@ TEST(JindivikAclsLanding, SteeperApproachTouchesDownHarder) {
               a.touchdown_sink_rate, a.peak_load_factor, b.touchdown_sink_rate, b.peak_load_factor);
   EXPECT_GT(b.touchdown_sink_rate, a.touchdown_sink_rate + 1.0);
   EXPECT_GT(b.peak_load_factor, a.peak_load_factor);
+}
+
+// Corners of the box landing_dispersion draws from (weight 2,600-3,600 lb, approach speed
+// 190-230 ft/s, sink rate 3-13 ft/s, headwind 0-25 kt): the trim must find the steady approach
+// at each (13 of 40 dispersed landings failed there when it trimmed from fixed guesses only).
+// The steady state is checked independently of the trim's own residual test: the airspeed of
+// the airframe trim is the requested one, the mass is the requested weight, and the closed loop
+// holds the glide slope (z rate = sink rate) with every other derivative small.
+TEST(JindivikAclsLanding, ApproachTrimsAtTheDispersionCorners) {
+  const auto data = landing::read_data(JINDIVIK_DATA, JINDIVIK_ACLS_DATA);
+  struct corner {
+    double weight, speed, sink, wind;
+  };
+  for (const corner c : {corner{3600, 190, 13, 0}, corner{2600, 230, 3, 25}, corner{3600, 230, 13, 25},
+                         corner{2600, 190, 3, 0}}) {
+    auto o = data.run;
+    o.weight = c.weight;
+    o.approach_speed = c.speed;
+    o.sink_rate = c.sink;
+    o.wind = c.wind;
+    landing::landing_system sys;
+    landing::configure(sys, data, o);
+    auto direct = sys;
+    jindivik::flight_point unused;
+    const bool from_guesses = landing::detail::trim_approach_once(direct, data, o, 40, unused).converged;
+    jindivik::flight_point fp;
+    ASSERT_NO_THROW(fp = landing::trim_approach(sys, data, o)) << landing::detail::approach_text(o);
+    std::printf("%s: trimmed (from the fixed guesses alone: %s), pla %.2f deg, pitch %.2f deg\n",
+                landing::detail::approach_text(o).c_str(), from_guesses ? "converged" : "did not converge", fp.pla,
+                fp.pit);
+    // airframe trim in still air: |(u, w)| is the airspeed (tolerance: the trim's 1e-7 scaled)
+    EXPECT_NEAR(std::hypot(fp.u, fp.w), c.speed, 1e-4 * c.speed);
+    EXPECT_NEAR(sys.parameter("ol.mass") * g0, c.weight, 1e-9 * c.weight);
+    // the closed loop's derivatives at the trimmed state: z rate = sink rate (down positive)
+    const auto& x = sys.initial_state();
+    landing::landing_system::state_type dx = x;
+    sys(x, dx, 0.0);
+    EXPECT_NEAR(dx[static_cast<Eigen::Index>(sys.state_index("rb.z"))], c.sink, 1e-5 * c.sink);
+    EXPECT_NEAR(dx[static_cast<Eigen::Index>(sys.state_index("rb.u"))], 0, 1e-4);  // ft/s² (1e-7 scaled)
+    EXPECT_NEAR(dx[static_cast<Eigen::Index>(sys.state_index("rb.w"))], 0, 1e-4);
+    EXPECT_NEAR(dx[static_cast<Eigen::Index>(sys.state_index("tk.pt"))], 0, 1e-3);  // psf/s
+  }
 }
 
 TEST(JindivikAclsLanding, BadOptionsAreNamedErrors) {
