@@ -324,8 +324,8 @@ inline std::string approach_text(const run_options& o) {
 /// The closed-loop trim starts from fixed guesses of the air supply and trunk pressures; they
 /// are near the steady state of the data file's approach ("run" of jindivik_acls.json) but not
 /// of every dispersed one (landing_dispersion: 13 of 40 failed from them). When they do not
-/// converge, the trim continues from the data file's approach: weight, approach speed, sink rate
-/// and headwind move from its values to the requested ones in steps (4 at first, halved where
+/// converge, the trim continues from the data file's approach: weight, approach speed, sink rate,
+/// headwind and the trunk's tk.cd_jet move from its values to the requested ones in steps (4 at first, halved where
 /// one does not converge, at most 64), each trim starting from the previous steady state.
 /// Throws easy::trim_error naming the approach and how far the continuation came if it stalls.
 inline jindivik::flight_point trim_approach(landing_system& sys, const landing_data& d, const run_options& o) {
@@ -350,7 +350,14 @@ inline jindivik::flight_point trim_approach(landing_system& sys, const landing_d
       m.wind = n.wind + s * (o.wind - n.wind);
       return s >= 1 ? o : m;
     };
+    // the trunk's jet discharge coefficient too (landing_dispersion disperses it): the fixed
+    // guesses did not converge at the data file's approach with a dispersed one
+    const double cd_jet = sys.parameter("tk.cd_jet"), cd_jet_data = detail::number(d.acls, "trunk", "cd_jet", "-");
+    auto set_cd_jet = [&](double s) {
+      sys.set_parameter("tk.cd_jet", s >= 1 ? cd_jet : cd_jet_data + s * (cd_jet - cd_jet_data));
+    };
     sys.set_initial_state(start);
+    set_cd_jet(0);
     auto last = detail::trim_approach_once(sys, d, at(0), 100, fp);
     detail::require_trimmed(last, "at the data file's " + detail::approach_text(at(0)) +
                                       " (the continuation's start)");
@@ -358,6 +365,7 @@ inline jindivik::flight_point trim_approach(landing_system& sys, const landing_d
     while (done < 1) {
       const double next = std::min(1.0, done + step);
       last.apply(sys);
+      set_cd_jet(next);
       r = detail::trim_approach_once(sys, d, at(next), 100, fp);
       if (r.converged) {
         done = next;

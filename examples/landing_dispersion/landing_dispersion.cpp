@@ -44,6 +44,27 @@ struct run_landing_with_draws {
   const landing::landing_data& data;
   double cd_jet_nominal;
 
+  /// The landing; a fatal error (e.g. a trunk element crushed, its local height through zero:
+  /// the trunk bottomed out, outside TK's range) is rethrown with the run's draws, so that the
+  /// recorded failure says which landing it was and why.
+  landing::landing_run run_or_explain(landing::landing_system& sys, const landing::run_options& o,
+                                      const jindivik::flight_point& fp, double cd_jet) const {
+    try {
+      return landing::run_landing(sys, data, o, fp, 0.05);
+    } catch (const easy::fatal_error& e) {
+      using easy::detail::format_number;
+      throw easy::fatal_error("landing at weight " + format_number(o.weight) + " lb, approach speed " +
+                              format_number(o.approach_speed) + " ft/s, sink rate " + format_number(o.sink_rate) +
+                              " ft/s, headwind " + format_number(o.wind) + " kt, W20 " +
+                              format_number(o.turbulence) + " kt, cd_jet " + format_number(cd_jet) +
+                              (std::string(e.what()).find("crushed") != std::string::npos
+                                   ? " (the trunk bottomed out on the runway: a contact harder than the "
+                                     "trunk model's range, recorded as a failed landing): "
+                                   : ": ") +
+                              e.what());
+    }
+  }
+
   std::vector<double> operator()(landing::landing_system& sys, easy::monte_carlo_run& run) const {
     auto o = data.run;
     o.weight = truncated(o.weight, 150, 2600, 3600, run.normal(0));
@@ -56,7 +77,7 @@ struct run_landing_with_draws {
     landing::configure(sys, data, o);
     sys.set_parameter("tk.cd_jet", cd_jet);
     const auto fp = landing::trim_approach(sys, data, o);
-    const auto r = landing::run_landing(sys, data, o, fp, 0.05);
+    const auto r = run_or_explain(sys, o, fp, cd_jet);
     const auto& s = r.summary;
     if (run.wants_history()) run.keep(r.sim.history);
     return {o.weight,
