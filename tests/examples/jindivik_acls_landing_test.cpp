@@ -271,10 +271,12 @@ TEST_F(LandingTest, SettledStateIsTheStaticEquilibrium) {
   EXPECT_NEAR(eq.value("tk.lift", xe, settle.final_time), base->opt.weight, 0.02 * base->opt.weight);
   // The equilibrium's modes: no growing oscillation (with T1's film clearance of 0.002 ft the
   // heave and pitch modes on the cushion grow, docs/landing.md). Real roots of the neutral
-  // position/heading states are at rounding level.
+  // position/heading states are at rounding level; the neutral pair of pos.x and pos_y.x (the
+  // runway position, a double integrator of nothing at rest) can come out as a complex pair of
+  // modulus ~1e-8 1/s, which is rounding, not an oscillation: only modes above 1e-6 1/s count.
   const auto modes = easy::modal_analysis(easy::linearize(eq, xe, eq.inputs(), {.time = settle.final_time}));
   for (const auto& m : modes)
-    if (m.oscillatory) {
+    if (m.oscillatory && std::abs(m.eigenvalue) > 1e-6) {
       std::printf("mode %.4g %+.4gj (zeta %.4f): %s\n", m.eigenvalue.real(), m.eigenvalue.imag(), m.damping_ratio,
                   m.participation.front().state.c_str());
       EXPECT_LT(m.eigenvalue.real(), 0) << m.participation.front().state;
@@ -345,13 +347,9 @@ TEST(JindivikAclsLanding, ApproachTrimsAtTheDispersionCorners) {
     o.wind = c.wind;
     landing::landing_system sys;
     landing::configure(sys, data, o);
-    auto direct = sys;
-    jindivik::flight_point unused;
-    const bool from_guesses = landing::detail::trim_approach_once(direct, data, o, 40, unused).converged;
     jindivik::flight_point fp;
     ASSERT_NO_THROW(fp = landing::trim_approach(sys, data, o)) << landing::detail::approach_text(o);
-    std::printf("%s: trimmed (from the fixed guesses alone: %s), pla %.2f deg, pitch %.2f deg\n",
-                landing::detail::approach_text(o).c_str(), from_guesses ? "converged" : "did not converge", fp.pla,
+    std::printf("%s: trimmed, pla %.2f deg, pitch %.2f deg\n", landing::detail::approach_text(o).c_str(), fp.pla,
                 fp.pit);
     // airframe trim in still air: |(u, w)| is the airspeed (tolerance: the trim's 1e-7 scaled)
     EXPECT_NEAR(std::hypot(fp.u, fp.w), c.speed, 1e-4 * c.speed);
