@@ -1,8 +1,9 @@
 // easy::bdf (variable-order NDF/BDF, easy/analysis/bdf.hpp): the order of accuracy on a linear
 // problem with an analytic solution, no order reduction on stiff forcing, the dense output,
 // Robertson's problem and the stiff lag against reference solutions, events and print points
-// through easy::simulate, the reuse of Jacobians and factorisations, per-state tolerances, and a
-// call compiled for bdf alone (easy::compile_only).
+// through easy::simulate, the reuse of Jacobians and factorisations, a restart that keeps the
+// step at a held input's samples, per-state tolerances, and a call compiled for bdf alone
+// (easy::compile_only).
 #include "easy/analysis/bdf.hpp"
 
 #include <gtest/gtest.h>
@@ -349,6 +350,92 @@ TEST(Bdf, PerStateAbsoluteTolerances) {
   EXPECT_LT(std::abs(st.current_state()[0] - exact), 1e-8);
   EXPECT_GT(std::abs(loose.current_state()[0] - exact), 1e-8);
   EXPECT_GT(st.statistics().steps, 2 * loose.statistics().steps);
+}
+
+// A held input (the turbulence noise of a landing: white noise held over DT into a gust filter
+// that a stiff airframe follows): x1' = u_k - x1 / tau, x2' = lambda (x2 - x1), with u_k held on
+// [k DT, (k + 1) DT), DT = 0.05 s, tau = 0.5 s, lambda = -1e4 /s, the steps ending on every
+// sample (as easy::simulate ends them, system::next_sample_time). On each hold interval, with
+// s = t - k DT, a = u_k tau, b = x1 - a and m = lambda / (lambda + 1 / tau) at its start,
+//   x1 = a + b e^(-s / tau),   x2 = a + b m e^(-s / tau) + (x2 - a - b m) e^(lambda s).
+// restart_keeping_step (what simulate does after a discrete update) against a full start at
+// every sample: both within 20 rtol of the exact solution at every sample (rtol 1e-6), the kept
+// restarts with no more steps and fewer Jacobians (the model's Jacobian does not change with u;
+// measured: full 9,588 steps and 259 Jacobians, kept 9,074 and 187). Every sample costs steps
+// either way: the stiff state's transient after each kink of x1 has to be resolved.
+struct held_input_lag {
+  using vec = Eigen::Matrix<double, 2, 1>;
+  using mat = Eigen::Matrix<double, 2, 2>;
+  static constexpr double tau = 0.5, lambda = -1e4;
+  double u = 0;
+  std::size_t jacobian_calls = 0;
+  void rhs(const vec& x, vec& dx, double) const {
+    dx[0] = u - x[0] / tau;
+    dx[1] = lambda * (x[1] - x[0]);
+  }
+  void jacobian(const vec&, double, mat& j) {
+    ++jacobian_calls;
+    j << -1 / tau, 0, -lambda, lambda;
+  }
+  static double sample(int k) { return std::sin(1.7 * k) + 0.5 * std::cos(5.3 * k); }  // a rough "noise"
+  static vec advance(const vec& x, double uk, double s) {
+    const double a = uk * tau, b = x[0] - a, m = lambda / (lambda + 1 / tau), e = std::exp(-s / tau);
+    return {a + b * e, a + b * m * e + (x[1] - a - b * m) * std::exp(lambda * s)};
+  }
+};
+
+struct held_run {
+  double error = 0;  // max over the samples of |x - exact| (inf-norm)
+  easy::bdf_statistics stats{};
+};
+
+held_run integrate_held(bool keep_step) {
+  constexpr double dt = 0.05, rtol = 1e-6;
+  held_input_lag p;
+  easy::bdf<2> st({.rtol = rtol, .atol = 1e-9});
+  held_input_lag::vec exact(0, 0);
+  st.initialize(exact, 0.0);
+  held_run r;
+  for (int k = 0; k < 200; ++k) {
+    p.u = held_input_lag::sample(k);
+    if (k > 0) {
+      if (keep_step) {
+        st.restart_keeping_step(st.current_state(), st.current_time());
+      } else {
+        st.initialize(st.current_state(), st.current_time());
+      }
+    }
+    const double end = (k + 1) * dt;
+    while (st.current_time() < end) st.do_step(p, end);
+    exact = held_input_lag::advance(exact, p.u, dt);
+    r.error = std::max(r.error, (st.current_state() - exact).cwiseAbs().maxCoeff());
+  }
+  r.stats = st.statistics();
+  EXPECT_EQ(p.jacobian_calls, r.stats.jacobians);
+  return r;
+}
+
+TEST(Bdf, RestartKeepingTheStepAtHeldSamples) {
+  const held_run full = integrate_held(false), kept = integrate_held(true);
+  const std::string counts = "full starts: " + std::to_string(full.stats.steps) + " steps, " +
+                             std::to_string(full.stats.jacobians) + " Jacobians, error " + std::to_string(full.error) +
+                             "; kept steps: " + std::to_string(kept.stats.steps) + " steps, " +
+                             std::to_string(kept.stats.jacobians) + " Jacobians, error " + std::to_string(kept.error);
+  EXPECT_LT(full.error, 20e-6) << counts;
+  EXPECT_LT(kept.error, 20e-6) << counts;
+  EXPECT_EQ(kept.stats.restarts_keeping_step, 199u);
+  EXPECT_EQ(full.stats.restarts_keeping_step, 0u);
+  EXPECT_EQ(kept.stats.jacobians_at_start, 1u) << counts;
+  EXPECT_EQ(full.stats.jacobians_at_start, 200u) << counts;
+  EXPECT_LE(kept.stats.steps, full.stats.steps) << counts;
+  EXPECT_LT(kept.stats.jacobians, full.stats.jacobians) << counts;
+  // Before the first step there is no step to keep: a full start.
+  easy::bdf<2> fresh({.rtol = 1e-6});
+  fresh.restart_keeping_step(held_input_lag::vec(1, 0), 0.0);
+  EXPECT_EQ(fresh.statistics().restarts_keeping_step, 0u);
+  held_input_lag p;
+  fresh.do_step(p, 1.0);
+  EXPECT_EQ(fresh.statistics().jacobians_at_start, 1u);
 }
 
 TEST(Bdf, RejectsBadTolerancesNamingTheStates) {

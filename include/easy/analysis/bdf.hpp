@@ -39,7 +39,8 @@
 ///     the iteration fails to converge with a Jacobian that is not fresh, when the iteration
 ///     converged slowly (all 3 iterations, flagged for the next step), after
 ///     `jacobian_max_age` steps (CVODE: 51), and after every restart (a discontinuity may
-///     change the model).
+///     change the model) except restart_keeping_step(), easy::simulate's restart after a
+///     discrete update (a held sample: order 1 from the step reached, the Jacobian kept).
 ///   - The factorisation of I - c J is kept while c changes by less than `gamma_change` (CVODE:
 ///     0.3) and for at most `factorization_max_age` steps (CVODE: 20); with a stale c the Newton
 ///     correction is scaled by 2 / (1 + c / c_lu), as CVODE does, so the iteration converges
@@ -111,6 +112,7 @@ struct bdf_statistics {
   std::size_t jacobians_on_slow_convergence = 0;  ///< 3 iterations in the last step
   std::size_t factorizations = 0;        ///< LU decompositions of I - c J
   std::array<std::size_t, 6> steps_at_order{};  ///< accepted steps by order (index 1..5)
+  std::size_t restarts_keeping_step = 0;  ///< restart_keeping_step() calls (held-input samples)
 };
 
 namespace detail {
@@ -188,6 +190,22 @@ class bdf {
     started_ = false;
     have_jacobian_ = false;
     error_failures_ = 0;
+    next_first_step_ = 0;
+  }
+
+  /// Restarts at (x, t) after a discontinuity that leaves the model's Jacobian as it was (a held
+  /// input that took its next sample): order 1 and a new step history as initialize(), but the
+  /// first trial step is the step the stepper had reached (not estimated again from scratch), and
+  /// the Jacobian and its factorisation are kept (a stale one is re-evaluated when the Newton
+  /// iteration fails, as always). Before the first step: initialize().
+  void restart_keeping_step(const state_type& x, double t) {
+    const double h = h_;
+    const bool jacobian = have_jacobian_;
+    initialize(x, t);
+    if (!(h > 0)) return;
+    next_first_step_ = h;
+    have_jacobian_ = jacobian;
+    ++stats_.restarts_keeping_step;
   }
 
   /// One accepted step from current_time(), ending at or before t_max. Returns the step taken.
@@ -336,7 +354,8 @@ class bdf {
     state_type f0;
     p.rhs(d_[0], f0, t_);
     ++stats_.rhs_evaluations;
-    double h = s_.first_step > 0 ? s_.first_step : first_step(p, f0, remaining);
+    double h = next_first_step_ > 0 ? next_first_step_ : s_.first_step > 0 ? s_.first_step : first_step(p, f0, remaining);
+    next_first_step_ = 0;
     if (s_.max_dt > 0) h = std::min(h, s_.max_dt);
     h = std::min(h, remaining);
     h_ = h;
@@ -495,7 +514,7 @@ class bdf {
   state_type pred_, psi_, w_, y_, f_, corr_, delta_;
   matrix_type jac_, m_;
   Eigen::PartialPivLU<matrix_type> lu_;
-  double t_ = 0, t_old_ = 0, h_ = 0, c_lu_ = 1, rate_ = 1;
+  double t_ = 0, t_old_ = 0, h_ = 0, c_lu_ = 1, rate_ = 1, next_first_step_ = 0;
   int order_ = 1;
   std::size_t equal_steps_ = 0, since_jacobian_ = 0, since_lu_ = 0, error_failures_ = 0;
   bool started_ = false, have_jacobian_ = false, have_lu_ = false, refresh_next_ = false;

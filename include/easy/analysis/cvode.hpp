@@ -94,7 +94,7 @@ class cvode_adaptor {
     if (ctx_ != nullptr) SUNContext_Free(&ctx_);
   }
 
-  void restart(const state& x, double t, bool) {
+  void restart(const state& x, double t, restart_cause) {
     state_map(y_) = x;
     if (!initialized_) {
       check(CVodeInit(mem_, &cvode_adaptor::f, t, y_), "CVodeInit");

@@ -33,6 +33,12 @@
 /// Time events. Switch times that components declare (SW's TC1 and TC2) split the run into
 /// segments; each segment ends exactly on its event and the integrator restarts after it.
 ///
+/// Sample times. A component that holds a sample on a clock of its own (RA, RN: it has
+/// `next_sample_time(t)`) ends every step that would cross its next sample exactly there; the
+/// discrete update after that step takes the new sample and the integrator restarts. No step
+/// integrates across a jump of a held value, whatever the method (the seed's RA asked for the
+/// fixed-step integrator with a step that divides DT for this reason).
+///
 /// State events. `.events = {{.signal = "body.z", .direction = easy::crossing::falling}}`
 /// declares a state, output, derivative "d(state)" or external input whose value minus
 /// `level` crossing zero is an event. After every step the event functions are evaluated; a
@@ -372,7 +378,14 @@ inline bool crossed(crossing dir, double ga, double gb) {
 
 // ---- the integrators as the driver sees them ---------------------------------------------------
 //
-// An adaptor has: restart(x, t, new_segment); step(b, t_hint): one accepted step ending at or
+/// Why the driver restarts an integrator: the start of a segment (the run's start or a time
+/// event), a state event (its handler may have changed anything), or a discrete update that
+/// changed a component's discrete state at a step's end (a held sample, a state put back on its
+/// limit: the model is the same; bdf keeps its Jacobian, re-evaluated if the Newton iteration
+/// then fails).
+enum class restart_cause { segment, state_event, discrete_update };
+
+// An adaptor has: restart(x, t, cause); step(b, t_hint): one accepted step ending at or
 // before the segment end b (t_hint: the next print time, used by rk4 only); t_prev(), t_now(),
 // x_now(); interpolate(t, x) for t in [t_prev, t_now]; rejected(), jacobians(); and
 // `locates_events` (false here: the driver finds the roots on the dense output).
@@ -403,7 +416,7 @@ class rk4_adaptor {
   static constexpr bool locates_events = false;
   rk4_adaptor(counted_rhs<Sys> rhs, const simulation_options& o) : rhs_(rhs), dt_(o.dt), snap_(snap_tol(o)) {}
   static double snap_tol(const simulation_options& o) { return 1e-12 * std::max(1.0, std::abs(o.t1)); }
-  void restart(const state& x, double t, bool) {
+  void restart(const state& x, double t, restart_cause) {
     x_ = x;
     x_prev_ = x;
     t_ = t;
@@ -458,8 +471,8 @@ class dopri5_adaptor {
   dopri5_adaptor(counted_rhs<Sys> rhs, const simulation_options& o)
       : rhs_(rhs), dense_(make_dense_dopri5<state>(o.atol, o.rtol, o.max_dt)), dt_(o.dt),
         snap_(1e-12 * std::max(1.0, std::abs(o.t1))) {}
-  void restart(const state& x, double t, bool new_segment) {
-    dense_.initialize(x, t, new_segment || !started_ ? dt_ : dense_.current_time_step());
+  void restart(const state& x, double t, restart_cause cause) {
+    dense_.initialize(x, t, cause == restart_cause::segment || !started_ ? dt_ : dense_.current_time_step());
     started_ = true;
   }
   void step(double b, double) {
@@ -547,7 +560,7 @@ class rosenbrock_adaptor {
       problem_.exact = exact_.get();
     }
   }
-  void restart(const state& x, double t, bool) {
+  void restart(const state& x, double t, restart_cause) {
     // After an event or a discrete update the system may have changed (parameters, inputs,
     // discrete states): the exact Jacobian's copy of it is refreshed (this allocates, once per
     // restart, never per step).
@@ -637,9 +650,16 @@ class bdf_adaptor {
       problem_.exact = exact_.get();
     }
   }
-  void restart(const state& x, double t, bool) {
+  void restart(const state& x, double t, restart_cause cause) {
     if (exact_ && started_) exact_->sync(*problem_.rhs_fn.sys);  // as rosenbrock_adaptor
-    stepper_.initialize(x, t);
+    // A held sample leaves the model's Jacobian and the scale of the step as they were: keep
+    // both (a turbulent landing takes a new noise sample every 0.05 s; against a full start at
+    // each, 7 % fewer steps and half the Jacobians: docs/simulation.md, "Sample times").
+    if (cause == restart_cause::discrete_update && started_) {
+      stepper_.restart_keeping_step(x, t);
+    } else {
+      stepper_.initialize(x, t);
+    }
     started_ = true;
   }
   void step(double b, double) {
@@ -787,11 +807,17 @@ class simulation_run {
     for (std::size_t s = 0; s < stops_.size(); ++s) {
       const double b = stops_[s];
       sys_.set_segment_end(b);
-      st.restart(x_, t_, true);
+      st.restart(x_, t_, restart_cause::segment);
       ++res_.restarts;
       if (have_events) event_values(x_, t_, g_prev_.data());
       while (t_ < b) {
-        st.step(b, next_print_ <= last_print_ ? print_time(next_print_) : std::numeric_limits<double>::infinity());
+        // A component that samples on its own clock (RA, RN) ends the step at its next sample.
+        double end = b;
+        if constexpr (Sys::has_sample_times) {
+          const double ts = sys_.next_sample_time(t_);
+          if (ts < b - snap_tol_) end = ts;
+        }
+        st.step(end, next_print_ <= last_print_ ? print_time(next_print_) : std::numeric_limits<double>::infinity());
         ++res_.steps;
         const double t1 = st.t_now();
         // One sum instead of a test per state: it is finite if every state is (an overflowing
@@ -882,7 +908,7 @@ class simulation_run {
           continue;
         }
         if (changed) {
-          st.restart(x_, t_, false);
+          st.restart(x_, t_, restart_cause::discrete_update);
           ++res_.restarts;
           if (have_events) event_values(x_, t_, g_prev_.data());
         } else if (have_events && !Stepper::locates_events) {
@@ -1059,7 +1085,7 @@ class simulation_run {
       throw simulation_error("easy::simulate: " + std::to_string(streak_) +
                              " state events in a row without progress (chattering) at t = " +
                              format_number(t_) + " s; the last was '" + res_.events.back().name + "'");
-    st.restart(x_, t_, false);
+    st.restart(x_, t_, restart_cause::state_event);
     ++res_.restarts;
     event_values(x_, t_, g_prev_.data());
     return false;

@@ -195,6 +195,10 @@ concept has_update_hook = requires(C& c, Ctx& ctx) {
 };
 template <class C>
 concept has_time_events_hook = requires(const C& c) { c.time_events([](double) {}); };
+template <class C>
+concept has_sample_time_hook = requires(const C& c, double t) {
+  { c.next_sample_time(t) } -> std::convertible_to<double>;
+};
 
 }  // namespace detail
 

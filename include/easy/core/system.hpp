@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <limits>
 #include <array>
 #include <cstddef>
 #include <memory>
@@ -205,6 +206,25 @@ class system {
       return (detail::has_update_hook<context_for<I>, component_type<I>> || ... || false);
     }(std::make_index_sequence<n_instances>{});
   }();
+
+  /// True if a component samples on a clock of its own (a held noise, RA or RN): its
+  /// `next_sample_time(t)`, the first sample time after t, ends the integrator's step there.
+  static constexpr bool has_sample_times = [] {
+    return []<std::size_t... I>(std::index_sequence<I...>) {
+      return (detail::has_sample_time_hook<component_type<I>> || ... || false);
+    }(std::make_index_sequence<n_instances>{});
+  }();
+
+  /// The earliest sample time after t over the components that sample (infinity if none): a
+  /// step of the integrator ends there, so that the discrete update takes the new sample exactly
+  /// at its time and no step integrates across a jump of the held value.
+  [[nodiscard]] double next_sample_time(double t) const {
+    double next = std::numeric_limits<double>::infinity();
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      ((next = std::min(next, sample_time_of<I>(t))), ...);
+    }(std::make_index_sequence<n_instances>{});
+    return next;
+  }
 
   /// The switch times every component declares (sorted, unique).
   [[nodiscard]] std::vector<double> time_events() const {
@@ -604,6 +624,15 @@ class system {
       return static_cast<bool>(std::get<I>(components_).update(c));
     } else {
       return false;
+    }
+  }
+
+  template <std::size_t I>
+  double sample_time_of(double t) const {
+    if constexpr (detail::has_sample_time_hook<component_type<I>>) {
+      return static_cast<double>(std::get<I>(components_).next_sample_time(t));
+    } else {
+      return std::numeric_limits<double>::infinity();
     }
   }
 

@@ -1,6 +1,6 @@
 // RA: the white-noise intensity, measured through the stationary variance of first-order lags
-// it drives (analytic value for held samples), the sample variance Q/DT, independence of two
-// instances, parameter rules, AD rebind.
+// it drives (analytic value for held samples), the sample variance Q/DT, adaptive steps that end
+// on the sample grid, independence of two instances, parameter rules, AD rebind.
 #include "easy/components/blocks/white_noise.hpp"
 
 #include <gtest/gtest.h>
@@ -65,6 +65,44 @@ TEST(WhiteNoise, IntensityMeasuredThroughFirstOrderLags) {
   const auto& w = run.history.column("n1.ra");
   const double n = static_cast<double>(w.size());
   EXPECT_NEAR(mean_square(w, 0) / (q / dt), 1.0, 5 * std::sqrt(2 / n));
+}
+
+// The adaptive methods end their steps on the sample grid (system::next_sample_time): a lag
+// driven by the held samples follows the exact step map x <- a x + (1 - a) w, a = e^(-DT/tau),
+// from grid time to grid time, with no "hold_grid" warning, for dopri5 and the stiff bdf alike
+// (the prints, one per DT, come from the dense output: they do not end steps). Without the grid
+// stops a step crossed samples and the held value switched up to a step late (in a turbulent
+// landing about 12 rejected trials per sample). Measured at rtol 1e-10: worst departure from
+// the map 1.6e-11 (dopri5) and 2.0e-9 (bdf); without the grid stops 4.3e-7 and 5.8e-7 and 19
+// warnings. Allowed: 2e-8.
+TEST(WhiteNoise, AdaptiveStepsEndOnTheSampleGrid) {
+  const double q = 1, dt = 0.05, tau = 0.2, t1 = 10;
+  for (auto method : {easy::integrator::dopri5, easy::integrator::bdf}) {
+    easy::system<noise_lags> sys;
+    sys.set_params<"n1">({.seed = 7, .intensity = q, .dt = dt});
+    sys.set_params<"n2">({.seed = 8, .intensity = q, .dt = 1e4});
+    sys.set_params<"lag1">({.gain = 1, .tc = tau});
+    sys.set_params<"lag2">({.gain = 1, .tc = 1});
+    const auto run = easy::simulate<easy::with_stiff>(
+        sys, {.t1 = t1, .method = method, .rtol = 1e-10, .atol = 1e-12, .print_interval = dt,
+              .record = {"lag1.fo", "n1.ra"}});
+    const std::string name = method == easy::integrator::bdf ? "bdf" : "dopri5";
+    EXPECT_EQ(sys.warnings().total(), 0u) << name;
+    const auto& t = run.history.time();
+    const auto& x = run.history.column("lag1.fo");
+    const auto& w = run.history.column("n1.ra");  // the row at a grid time holds the new sample
+    ASSERT_EQ(t.size(), 201u) << name;
+    const double a = std::exp(-dt / tau);
+    double worst = 0;
+    std::size_t jumps = 0;
+    for (std::size_t r = 0; r + 1 < t.size(); ++r) {
+      EXPECT_NEAR(t[r], dt * static_cast<double>(r), 1e-12);
+      worst = std::max(worst, std::abs(x[r + 1] - (a * x[r] + (1 - a) * w[r])));
+      if (w[r + 1] != w[r]) ++jumps;
+    }
+    EXPECT_LT(worst, 2e-8) << name << ": " << worst;
+    EXPECT_EQ(jumps, 200u) << name;  // a new sample at every grid time
+  }
 }
 
 TEST(WhiteNoise, TwoInstancesAreIndependentAndReproducible) {

@@ -13,10 +13,11 @@
 /// cos). Different seeds give independent streams.
 ///
 /// Hold: the sample changes only in the discrete update after an accepted step, when the time
-/// has reached the next multiple of DT (the grid is anchored at t = 0). Use the fixed-step
-/// integrator (easy::integrator::rk4, the seed's INT MODE 3) with a step that divides DT; a step
-/// that ends off the grid after crossing a multiple of DT (an adaptive step, or a step cut short
-/// by a print time) is reported once as the warning "hold_grid".
+/// has reached the next multiple of DT (the grid is anchored at t = 0). The seed asks for the
+/// fixed-step integrator (its INT MODE 3) with a step that divides DT; easy::simulate ends every
+/// step of any method on the grid instead (`next_sample_time`), so that is no longer needed. A
+/// step that ends off the grid after crossing a multiple of DT (a driver of the user's own that
+/// ignores next_sample_time) is reported once as the warning "hold_grid".
 ///
 /// ports   out: rn [any]
 /// params  seed [-] (stream), mean [any], sigma [any] (≥ 0), dt [s] (hold time, > 0)
@@ -80,6 +81,10 @@ class normal_random {
   bool update(Ctx& c) {
     return grid_.advance(c);
   }
+
+  /// The next sample time after t [s]: the simulation driver ends a step there (see
+  /// system::next_sample_time), so the sample changes exactly on its grid whatever the method.
+  [[nodiscard]] double next_sample_time(double t) const { return grid_.next_after(t); }
 
  private:
   template <class>

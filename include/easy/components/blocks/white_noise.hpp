@@ -28,9 +28,11 @@
 ///
 /// Stream and hold as for RN (easy/components/blocks/normal_random.hpp): counter-based stream
 /// selected by SEED, one per instance, reproducible; the sample changes in the discrete update
-/// after a step that reaches the next multiple of DT (grid anchored at t = 0); a step that
-/// crosses a multiple of DT inside itself is reported once as the warning "hold_grid". Give each
-/// RA its own seed: equal seeds give identical (fully correlated) noises.
+/// after a step that reaches the next multiple of DT (grid anchored at t = 0). easy::simulate ends
+/// every step on that grid, whatever the method (`next_sample_time`, below), so the adaptive and
+/// stiff integrators may drive RA too; a step that crosses a multiple of DT inside itself (a
+/// driver of the user's own that ignores next_sample_time) is reported once as the warning
+/// "hold_grid". Give each RA its own seed: equal seeds give identical (fully correlated) noises.
 ///
 /// ports   out: ra [sqrt(Q)/sqrt(s)]
 /// params  seed [-], intensity Q [any²·s] (≥ 0), dt [s] (hold time = the fixed step, > 0)
@@ -94,6 +96,10 @@ class white_noise {
   bool update(Ctx& c) {
     return grid_.advance(c);
   }
+
+  /// The next sample time after t [s]: the simulation driver ends a step there (see
+  /// system::next_sample_time), so the sample changes exactly on its grid whatever the method.
+  [[nodiscard]] double next_sample_time(double t) const { return grid_.next_after(t); }
 
  private:
   template <class>

@@ -81,6 +81,8 @@ struct hold_grid {
     if (x >= h - tolerance(x) && x <= h + 1 + tolerance(x)) return held;
     return index_of(t);
   }
+  /// The first multiple of dt after t (beyond the tolerance): the next sample time.
+  [[nodiscard]] double next_after(double t) const { return static_cast<double>(index_of(t) + 1) * dt; }
   /// True when t lies on the grid (a step that ends there did not split a hold interval).
   [[nodiscard]] bool on_grid(double t) const {
     const double x = t / dt;
