@@ -59,7 +59,7 @@ int main(int argc, char** argv) try {
     else given.emplace_back(a, v);
   }
   auto data = landing::read_data(flight_path, acls_path);
-  auto& o = data.run;
+  auto o = data.run;  // a copy: trim_approach continues from the data file's approach (data.run) to this one
   for (const auto& [a, v] : given) {
     if (a == "--sink-rate") o.sink_rate = parse_number(a, v.c_str());
     else if (a == "--approach-speed") o.approach_speed = parse_number(a, v.c_str());

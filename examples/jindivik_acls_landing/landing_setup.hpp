@@ -310,6 +310,16 @@ inline auto trim_approach_once(landing_system& sys, const landing_data& d, const
   sys.set_initial("rb.pit", fp.pit);
   sys.set_initial("rb.z", -o.approach_height);
   sys.set_input("de_trim", fp.de);
+  // The airframe trim is air-relative, the rigid body's velocities are inertial (aero_variables:
+  // u_air = u - uw): start from the airframe trim moved by the body-axis wind at the approach
+  // height. From the air-relative velocities themselves, 19 kt of headwind was enough for the
+  // closed-loop trim to converge to a spurious steady state (alpha -0.6 deg, trim elevator
+  // 196 deg) from which the landing looped the aircraft before touchdown.
+  {
+    const auto x0 = sys.initial_state();
+    sys.set_initial("rb.u", fp.u + sys.value("wind.ut", x0, 0));
+    sys.set_initial("rb.w", fp.w + sys.value("wind.wt", x0, 0));
+  }
   easy::trim_spec spec;
   spec.hold("rb.z", -o.approach_height)
       .derivative("rb.z", o.sink_rate)
@@ -317,8 +327,23 @@ inline auto trim_approach_once(landing_system& sys, const landing_data& d, const
       .unsteady("rb.yaw")
       .hold("pos.x", 0.0)
       .unsteady("pos.x")
-      .free("de_trim");
-  return easy::trim(sys, spec, {.tolerance = 1e-7, .max_iterations = max_iterations});
+      .free("de_trim", fp.de, -20.0, 20.0);  // the airframe trim's elevator travel (jindivik::trim_airframe)
+  auto r = easy::trim(sys, spec, {.tolerance = 1e-7, .max_iterations = max_iterations});
+  // A steady state away from the approach (another airspeed or angle of attack than the
+  // airframe's trim: the pitch and power commands are the airframe trim's, so the closed loop
+  // must fly it) is not the approach asked for: reported as not converged.
+  if (r.converged) {
+    const double vt = sys.value("va.vt", r.x, 0), alpha = sys.value("va.alpha", r.x, 0);
+    const double alpha_fp = std::atan2(fp.w, fp.u) * easy::deg_per_rad;
+    if (std::abs(vt - o.approach_speed) > 0.01 * o.approach_speed || std::abs(alpha - alpha_fp) > 0.5) {
+      r.converged = false;
+      r.message = "a steady state away from the approach (airspeed " + easy::detail::format_number(vt) +
+                  " ft/s, alpha " + easy::detail::format_number(alpha) + " deg; the airframe trim: " +
+                  easy::detail::format_number(o.approach_speed) + " ft/s, " + easy::detail::format_number(alpha_fp) +
+                  " deg)";
+    }
+  }
+  return r;
 }
 
 /// Throws easy::trim_error "landing::trim_approach: no steady approach <where>: <the trim's
@@ -341,7 +366,10 @@ inline std::string approach_text(const run_options& o) {
 
 /// The trimmed approach: the bare airframe on the glide slope (jindivik::trim_airframe), then the
 /// closed loop with the ACLS inflated (air supply and trunk pressures steady, out of ground
-/// contact), its trim elevator free. Returns the airframe trim.
+/// contact), its trim elevator free (within ±20 deg), from the airframe trim's velocities moved
+/// by the wind at the approach height; a closed-loop point more than 1 % in airspeed or 0.5 deg
+/// in angle of attack from the airframe trim counts as not converged (a spurious steady state;
+/// docs/landing.md, "The approach trim in wind"). Returns the airframe trim.
 ///
 /// The closed-loop trim starts from fixed guesses of the air supply and trunk pressures; they
 /// are near the steady state of the data file's approach ("run" of jindivik_acls.json) but not

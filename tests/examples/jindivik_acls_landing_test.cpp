@@ -12,8 +12,9 @@
 //     modal_analysis: the self-excited heave and pitch of docs/landing.md are gone);
 //   - a steeper approach touches down faster and loads the airframe more;
 //   - a golden summary (calm air: the seed does not enter);
-//   - the approach trims at corners of examples/landing_dispersion's dispersion box (weight,
-//     approach speed, sink rate, headwind), where the fixed initial guesses do not converge;
+//   - the approach trims at the eight corners of examples/landing_dispersion's dispersion box
+//     (weight, approach speed, sink rate, headwind), where the fixed initial guesses do not
+//     converge, and the closed loop flies the airframe trim's airspeed and angle of attack;
 //   - bad options are named errors.
 #include <gtest/gtest.h>
 
@@ -338,8 +339,10 @@ TEST(JindivikAclsLanding, ApproachTrimsAtTheDispersionCorners) {
   struct corner {
     double weight, speed, sink, wind;
   };
+  // all eight corners of (weight, speed, sink rate, headwind)
   for (const corner c : {corner{3600, 190, 13, 0}, corner{2600, 230, 3, 25}, corner{3600, 230, 13, 25},
-                         corner{2600, 190, 3, 0}}) {
+                         corner{2600, 190, 3, 0}, corner{3600, 190, 13, 25}, corner{2600, 230, 3, 0},
+                         corner{3600, 230, 13, 0}, corner{2600, 190, 3, 25}}) {
     auto o = data.run;
     o.weight = c.weight;
     o.approach_speed = c.speed;
@@ -362,6 +365,15 @@ TEST(JindivikAclsLanding, ApproachTrimsAtTheDispersionCorners) {
     EXPECT_NEAR(dx[static_cast<Eigen::Index>(sys.state_index("rb.u"))], 0, 1e-4);  // ft/s² (1e-7 scaled)
     EXPECT_NEAR(dx[static_cast<Eigen::Index>(sys.state_index("rb.w"))], 0, 1e-4);
     EXPECT_NEAR(dx[static_cast<Eigen::Index>(sys.state_index("tk.pt"))], 0, 1e-3);  // psf/s
+    // The closed loop flies the airframe's trim through the air, whatever the headwind: nearly the
+    // same airspeed and angle of attack (the pitch and power commands are the airframe trim's;
+    // the inflated ACLS and the engine bleed move the closed loop's point a little: measured at
+    // most 0.32 ft/s and 0.017 deg over the corners). From the air-relative velocities as the
+    // inertial guess the trim converged in a 19 kt headwind to a spurious state (alpha -0.6 deg,
+    // trim elevator 196 deg) that looped the aircraft.
+    EXPECT_NEAR(sys.value("va.vt", x, 0), c.speed, 5e-3 * c.speed) << landing::detail::approach_text(o);
+    EXPECT_NEAR(sys.value("va.alpha", x, 0), std::atan2(fp.w, fp.u) / rad, 0.1) << landing::detail::approach_text(o);
+    EXPECT_LE(std::abs(sys.input("de_trim")), 20.0);
   }
 }
 
