@@ -50,7 +50,9 @@ struct run_landing_with_draws {
   landing::landing_run run_or_explain(landing::landing_system& sys, const landing::run_options& o,
                                       const jindivik::flight_point& fp, double cd_jet) const {
     try {
-      return landing::run_landing(sys, data, o, fp, 0.05);
+      // recorded every 0.01 s as the single landing is: the peaks (load factor, pressures) are
+      // taken from the rows, and the trunk's heave mode (about 6 Hz) needs them that dense
+      return landing::run_landing(sys, data, o, fp, 0.01);
     } catch (const easy::fatal_error& e) {
       using easy::detail::format_number;
       throw easy::fatal_error("landing at weight " + format_number(o.weight) + " lb, approach speed " +
