@@ -123,13 +123,35 @@ void count_sink(void* user, const easy::warning& w) {
   if (w.repeats == 0 && w.code == "hold_grid") ++*static_cast<int*>(user);
 }
 
-TEST(NormalRandom, StepThatSplitsAHoldIntervalIsReported) {
-  auto sys = make_rn({.seed = 5, .dt = 0.01});
+// The seed asks for a fixed step that divides DT; easy::simulate ends every step on the hold grid
+// instead (next_sample_time): with a step of 0.003 s and DT = 0.01 s each sample is held exactly
+// over its interval (the rows every 0.1 s equal a run at the step DT), without a warning (before
+// the grid stops this run crossed multiples of DT and warned). A driver of one's own that ignores
+// next_sample_time and updates after a step across a multiple of DT (system::update at t = 0.013 s,
+// from 0) is reported once as "hold_grid".
+TEST(NormalRandom, StepThatDoesNotDivideTheHoldEndsOnTheGrid) {
+  const easy::normal_random<>::params p{.seed = 5, .dt = 0.01};
+  auto sys = make_rn(p);
+  EXPECT_DOUBLE_EQ(sys.next_sample_time(0.0), 0.01);
+  EXPECT_DOUBLE_EQ(sys.next_sample_time(0.013), 0.02);
   int reported = 0;
   sys.set_warning_sink(&count_sink, &reported);
-  (void)easy::simulate(sys, fixed_step(1.0, 0.003, 0.1));
+  const auto run = easy::simulate(sys, fixed_step(1.0, 0.003, 0.1));
   sys.warnings().flush();
-  EXPECT_EQ(reported, 1);
+  EXPECT_EQ(reported, 0);
+  const auto coarse = run_rn(p, 1.0, p.dt);
+  const auto& y = run.history.column("noise.rn");
+  ASSERT_EQ(y.size(), 11u);
+  ASSERT_EQ(coarse.size(), 101u);
+  for (std::size_t k = 0; k < y.size(); ++k) EXPECT_EQ(y[k], coarse[10 * k]) << "row " << k;
+
+  auto own = make_rn(p);
+  int own_reported = 0;
+  own.set_warning_sink(&count_sink, &own_reported);
+  auto x = own.initial_state();
+  EXPECT_TRUE(own.update(x, 0.013));
+  own.warnings().flush();
+  EXPECT_EQ(own_reported, 1);
 }
 
 TEST(NormalRandom, RejectsBadParameters) {
