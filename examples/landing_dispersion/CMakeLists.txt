@@ -16,7 +16,8 @@ foreach(name IN LISTS variants)
                                              ${PROJECT_SOURCE_DIR}/examples/jindivik_acls_landing)
   target_compile_definitions(${name} PRIVATE
     JINDIVIK_DATA="${PROJECT_SOURCE_DIR}/examples/jindivik_flight/data/jindivik.json"
-    JINDIVIK_ACLS_DATA="${PROJECT_SOURCE_DIR}/examples/jindivik_acls_landing/data/jindivik_acls.json")
+    JINDIVIK_ACLS_DATA="${PROJECT_SOURCE_DIR}/examples/jindivik_acls_landing/data/jindivik_acls.json"
+    EASY_DUAL_NO_FORCED_INLINE)  # as the landing example (its CMakeLists.txt says why)
 endforeach()
 if(TARGET MPI::MPI_CXX)
   target_link_libraries(landing_dispersion_mpi PRIVATE MPI::MPI_CXX)

@@ -35,7 +35,12 @@
 
 // Forced inlining of the small operations: without it g++ leaves operator* out of line in a
 // long right-hand side, and the call overhead dominates the derivative arithmetic.
-#if defined(__GNUC__) || defined(__clang__)
+// EASY_DUAL_NO_FORCED_INLINE (defined before the first include, the same in every translation
+// unit of a program) leaves the choice to the compiler: a faster compile of a large model where
+// the Jacobian is a small part of the run. Measured on the Jindivik ACLS landing (-O2, three
+// paired compiles): median 102.7 -> 63.3 s of CPU; its Jacobian 63 -> 97 us, the landing about
+// 5 % slower (docs/build_time.md).
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(EASY_DUAL_NO_FORCED_INLINE)
 #define EASY_DUAL_INLINE [[gnu::always_inline]] inline
 #define EASY_DUAL_LAMBDA_INLINE __attribute__((always_inline))
 #else
