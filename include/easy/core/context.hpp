@@ -13,6 +13,7 @@
 ///
 /// Every port access resolves at compile time to one load or store at a fixed offset.
 
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -21,6 +22,7 @@
 
 #include "easy/core/component.hpp"
 #include "easy/core/errors.hpp"
+#include "easy/core/fixed_string.hpp"
 #include "easy/core/ports.hpp"
 #include "easy/core/warnings.hpp"
 #include "easy/detail/wiring.hpp"
@@ -36,7 +38,37 @@ struct run_context {
   double segment_end = std::numeric_limits<double>::infinity();
 };
 
-template <class Scalar, class Plan, std::size_t Instance, class Component>
+namespace detail {
+
+/// What the context of one instance needs of the wiring plan, as a value small enough to be a
+/// template argument: the offsets of its states and outputs, the sources of its inputs and its
+/// name. The context is templated on this, not on the model: a model's type spells out every
+/// instance and wire, so a context per instance carrying it made O(N) functions with mangled
+/// names of length O(N) each, an O(N^2) cost in the compiler and in the object file (35 MB for
+/// 60 components at -O0).
+template <std::size_t NInputs, std::size_t NameCapacity>
+struct instance_binding {
+  std::size_t state_offset = 0;
+  std::size_t output_offset = 0;
+  std::array<input_source, NInputs + 1> sources{};
+  fixed_string<NameCapacity> name{};
+};
+
+/// Instance i's binding, read from the wiring plan.
+template <std::size_t NInputs, std::size_t NameCapacity, class Plan>
+constexpr instance_binding<NInputs, NameCapacity> make_binding(const Plan& plan, std::size_t i) {
+  instance_binding<NInputs, NameCapacity> b{};
+  b.state_offset = plan.state_offset[i];
+  b.output_offset = plan.output_offset[i];
+  for (std::size_t k = 0; k < NInputs; ++k) b.sources[k] = plan.sources[plan.input_offset[i] + k];
+  const std::string_view name = plan.instance_names[i];
+  for (std::size_t k = 0; k + 1 < NameCapacity; ++k) b.name.data[k] = name[k];
+  return b;
+}
+
+}  // namespace detail
+
+template <class Scalar, auto Binding, class Component>
 class context {
  public:
   using scalar = Scalar;
@@ -50,7 +82,7 @@ class context {
   decltype(auto) operator[](const P&) const {
     constexpr std::size_t k = index_of<P>();
     if constexpr (P::kind == port_kind::input) {
-      constexpr detail::input_source src = Plan::value.sources[Plan::value.input_offset[Instance] + k];
+      constexpr detail::input_source src = Binding.sources[k];
       if constexpr (src.kind == detail::source_kind::state) {
         return static_cast<const Scalar&>(x_[src.index]);
       } else if constexpr (src.kind == detail::source_kind::output) {
@@ -61,9 +93,9 @@ class context {
         return Scalar(src.value);
       }
     } else if constexpr (P::kind == port_kind::state) {
-      return static_cast<const Scalar&>(x_[Plan::value.state_offset[Instance] + k]);
+      return static_cast<const Scalar&>(x_[Binding.state_offset + k]);
     } else {
-      return static_cast<Scalar&>(y_[Plan::value.output_offset[Instance] + k]);
+      return static_cast<Scalar&>(y_[Binding.output_offset + k]);
     }
   }
 
@@ -71,7 +103,7 @@ class context {
   Scalar& derivative(const P&) const {
     static_assert(P::kind == port_kind::state,
                   "easy::context::derivative: only an easy::state has an Output Derivative");
-    return dx_[Plan::value.state_offset[Instance] + index_of<P>()];
+    return dx_[Binding.state_offset + index_of<P>()];
   }
 
   /// Sets a state of this component to `value`: only in the update() hook, where a discrete
@@ -82,14 +114,14 @@ class context {
                   "easy::context::reset: only an easy::state can be reset");
     if (x_reset_ == nullptr)
       throw fatal_error("easy::context::reset: a state may only be reset in update()");
-    x_reset_[Plan::value.state_offset[Instance] + index_of<P>()] = value;
+    x_reset_[Binding.state_offset + index_of<P>()] = value;
   }
 
   template <class P>
   bool frozen(const P&) const {
     static_assert(P::kind == port_kind::state,
                   "easy::context::frozen: only an easy::state has an Integrator Control");
-    return frozen_ != nullptr && frozen_[Plan::value.state_offset[Instance] + index_of<P>()];
+    return frozen_ != nullptr && frozen_[Binding.state_offset + index_of<P>()];
   }
 
   [[nodiscard]] double time() const { return t_; }
@@ -103,7 +135,7 @@ class context {
   }
 
   [[nodiscard]] std::string_view instance() const {
-    return Plan::value.instance_names[Instance];
+    return Binding.name.view();
   }
 
   template <class Compose>

@@ -11,8 +11,10 @@
 /// A model is only a description: `easy::system<servo_loop, T>` fuses it, for any scalar T.
 /// Names are `instance.port`; an external input is named without a dot.
 
+#include <array>
 #include <cstddef>
 #include <type_traits>
+#include <utility>
 
 #include "easy/core/component.hpp"
 #include "easy/core/fixed_string.hpp"
@@ -104,15 +106,59 @@ struct type_list {
   static constexpr std::size_t size = sizeof...(T);
 };
 
-template <template <class> class Pred, class List, class... E>
-struct filter_impl {
-  using type = List;
+// Type-list utilities in O(N) instantiations. (A recursive filter or index, peeling one type
+// at a time, instantiates a class per position with the rest of the pack as its arguments: O(N^2)
+// template arguments to build, hash and compare for a model of N entries.)
+
+/// The types of a pack, each as the base `indexed_entry<I, T>` of one class: `entry_at<I>`
+/// picks one by overload deduction against the bases, without a recursion.
+template <std::size_t I, class T>
+struct indexed_entry {
+  using type = T;
 };
-template <template <class> class Pred, class... Kept, class E, class... Rest>
-struct filter_impl<Pred, type_list<Kept...>, E, Rest...> {
-  using type = typename std::conditional_t<Pred<E>::value,
-                                           filter_impl<Pred, type_list<Kept..., E>, Rest...>,
-                                           filter_impl<Pred, type_list<Kept...>, Rest...>>::type;
+template <class Seq, class... T>
+struct indexed_entries;
+template <std::size_t... I, class... T>
+struct indexed_entries<std::index_sequence<I...>, T...> : indexed_entry<I, T>... {};
+template <std::size_t I, class T>
+indexed_entry<I, T> entry_at(const indexed_entry<I, T>&);  // declared only: for decltype
+
+/// Two type lists joined.
+template <class A, class B>
+struct join2;
+template <class... A, class... B>
+struct join2<type_list<A...>, type_list<B...>> {
+  using type = type_list<A..., B...>;
+};
+
+/// A few short lists joined (each step copies only the short lists).
+template <class... L>
+struct join_short {
+  using type = type_list<>;
+};
+template <class L>
+struct join_short<L> {
+  using type = L;
+};
+template <class L1, class L2, class... Rest>
+struct join_short<L1, L2, Rest...> {
+  using type = typename join_short<typename join2<L1, L2>::type, Rest...>::type;
+};
+
+template <template <class> class Pred, class E>
+using keep_t = std::conditional_t<Pred<E>::value, type_list<E>, type_list<>>;
+
+/// The entries that satisfy Pred, in order: sixteen entries a step, so that the kept list and
+/// the rest of the pack, both O(N) long, are copied N/16 times rather than N times.
+template <template <class> class Pred, class Kept, class... E>
+struct filter_impl {
+  using type = typename join2<Kept, typename join_short<keep_t<Pred, E>...>::type>::type;
+};
+template <template <class> class Pred, class Kept, class E0, class E1, class E2, class E3, class E4, class E5, class E6, class E7, class E8, class E9, class E10, class E11, class E12, class E13, class E14, class E15, class... Rest>
+struct filter_impl<Pred, Kept, E0, E1, E2, E3, E4, E5, E6, E7, E8, E9, E10, E11, E12, E13, E14, E15, Rest...> {
+  using type = typename filter_impl<
+      Pred, typename join2<Kept, typename join_short<keep_t<Pred, E0>, keep_t<Pred, E1>, keep_t<Pred, E2>, keep_t<Pred, E3>, keep_t<Pred, E4>, keep_t<Pred, E5>, keep_t<Pred, E6>, keep_t<Pred, E7>, keep_t<Pred, E8>, keep_t<Pred, E9>, keep_t<Pred, E10>, keep_t<Pred, E11>, keep_t<Pred, E12>, keep_t<Pred, E13>, keep_t<Pred, E14>, keep_t<Pred, E15>>::type>::type,
+      Rest...>::type;
 };
 template <template <class> class Pred, class... E>
 using filter = typename filter_impl<Pred, type_list<>, E...>::type;
@@ -124,11 +170,11 @@ struct is_model_entry
 
 template <std::size_t I, class List>
 struct at;
-template <std::size_t I, class H, class... T>
-struct at<I, type_list<H, T...>> : at<I - 1, type_list<T...>> {};
-template <class H, class... T>
-struct at<0, type_list<H, T...>> {
-  using type = H;
+template <std::size_t I, class... T>
+struct at<I, type_list<T...>> {
+  static_assert(I < sizeof...(T), "easy: type-list index out of range");
+  using type = typename decltype(entry_at<I>(
+      std::declval<indexed_entries<std::index_sequence_for<T...>, T...>>()))::type;
 };
 template <std::size_t I, class List>
 using at_t = typename at<I, List>::type;

@@ -60,6 +60,7 @@ struct component_tuple;
 template <class... Inst, class T>
 struct component_tuple<type_list<Inst...>, T> {
   using type = std::tuple<typename Inst::template type<T>...>;
+  using list = type_list<typename Inst::template type<T>...>;
 };
 
 template <class Model>
@@ -67,12 +68,165 @@ struct plan_of {
   static constexpr auto value = analyze_model<Model>();
 };
 
+// The calls of one component's hooks are free functions of the context and component types,
+// not members of system: a member's mangled name spells out the whole model (every instance and
+// wire), and the compiler mangles every function it instantiates, at a cost that grows with the
+// square of the name's length; a member per component made that cubic in the model size.
+template <class Ctx, class C, class T>
+EASY_ALWAYS_INLINE void call_outputs(const C& component, const T* x, const T* u, T* dx, T* y,
+                                     double t, const run_context* run, const bool* frozen) {
+  static_assert(has_outputs_hook<Ctx, C>,
+                "easy::system: a component declares output variables (easy::output) but has "
+                "no `template <class Ctx> void outputs(Ctx& c) const` member");
+  Ctx c(x, dx, y, u, t, run, frozen);
+  component.outputs(c);
+}
+
+template <class Ctx, class C, class T>
+EASY_ALWAYS_INLINE void call_derivatives(const C& component, const T* x, const T* u, T* dx, T* y,
+                                         double t, const run_context* run, const bool* frozen) {
+  if constexpr (component_traits<C>::n_states > 0) {
+    static_assert(has_derivatives_hook<Ctx, C>,
+                  "easy::system: a component declares states (easy::state) but has no "
+                  "`template <class Ctx> void derivatives(Ctx& c) const` member");
+    Ctx c(x, dx, y, u, t, run, frozen);
+    component.derivatives(c);
+  }
+}
+
 inline std::string joined(std::string_view a, std::string_view b) {
   std::string s(a);
   s += '.';
   s += b;
   return s;
 }
+
+template <class Ctx, class C, class T>
+bool call_update(C& component, T* x, T* dx, T* y, const T* u, double t, const run_context* run,
+                 const bool* frozen) {
+  if constexpr (has_update_hook<Ctx, C>) {
+    Ctx c(x, dx, y, u, t, run, frozen, x);
+    return static_cast<bool>(component.update(c));
+  } else {
+    return false;
+  }
+}
+
+template <class C>
+double sample_time_of(const C& component, double t) {
+  if constexpr (has_sample_time_hook<C>) {
+    return static_cast<double>(component.next_sample_time(t));
+  } else {
+    return std::numeric_limits<double>::infinity();
+  }
+}
+
+template <class C>
+void collect_time_events(const C& component, std::vector<double>& times) {
+  if constexpr (has_time_events_hook<C>) {
+    component.time_events([&](double te) { times.push_back(te); });
+  }
+}
+
+/// A component on another scalar type, with the same parameters.
+template <class To, class From>
+To rebind_component(const From& from) {
+  if constexpr (std::is_constructible_v<To, const From&>) {
+    return To(from);
+  } else {
+    return To(convert_aggregate<typename To::params>(from.parameters()));
+  }
+}
+
+/// "'a', 'b', ..." (at most twelve names).
+inline std::string name_list(const std::vector<std::string>& names) {
+  std::string s;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (k > 0) s += ", ";
+    if (k == 12) {
+      s += "... (" + std::to_string(names.size()) + " in all)";
+      break;
+    }
+    s += "'" + names[k] + "'";
+  }
+  return s.empty() ? "(none)" : s;
+}
+
+/// A parameter_error of component C, named with the namespace the compiler gives its type (a
+/// user's component is not "easy::", whatever its info says); an error of a part it holds (a
+/// table) keeps its own.
+template <class C>
+parameter_error rescoped(const parameter_error& e, std::string_view instance) {
+  if (e.component() == C::info.label()) return e.for_instance(instance, namespace_of<C>());
+  return e.for_instance(instance);
+}
+
+template <class C>
+std::size_t parameter_slot(std::string_view full, std::string_view pname) {
+  for (std::size_t j = 0; j < C::parameter_info.size(); ++j)
+    if (C::parameter_info[j].name == pname) return j;
+  std::vector<std::string> names;
+  for (const auto& e : C::parameter_info) names.emplace_back(e.name);
+  throw name_error("easy::system: no parameter named '" + std::string(full) + "'; " +
+                   std::string(C::info.name) + " has the parameters " + name_list(names));
+}
+
+/// Sets parameter `pname` of one component (instance `instance`) by name and validates it.
+template <class T, class C>
+void set_parameter_of(C& component, std::string_view instance, std::string_view full,
+                      std::string_view pname, double value) {
+  const std::size_t j = parameter_slot<C>(full, pname);
+  auto p = component.parameters();
+  bool ok = false;
+  for_each_field(p, [&](auto idx, auto& field) {
+    using F = std::remove_cvref_t<decltype(field)>;
+    if (idx() != j) return;
+    if constexpr (std::is_arithmetic_v<F> || std::is_enum_v<F> || std::is_same_v<F, T>) {
+      if constexpr (std::is_enum_v<F>) {
+        field = static_cast<F>(static_cast<int>(value));
+      } else {
+        field = static_cast<F>(value);
+      }
+      ok = true;
+    }
+  });
+  if (!ok)
+    throw name_error("easy::system: parameter '" + std::string(full) +
+                     "' is not a number; set it with set_params<\"" + std::string(instance) + "\">()");
+  try {
+    component = C(p);
+  } catch (const parameter_error& e) {
+    throw rescoped<C>(e, instance);
+  }
+}
+
+template <class T, class C>
+double parameter_of(const C& component, std::string_view full, std::string_view pname) {
+  const std::size_t j = parameter_slot<C>(full, pname);
+  const auto& p = component.parameters();
+  double out = 0;
+  bool ok = false;
+  for_each_field(p, [&](auto idx, const auto& field) {
+    using F = std::remove_cvref_t<decltype(field)>;
+    if (idx() != j) return;
+    if constexpr (std::is_enum_v<F>) {
+      out = static_cast<double>(static_cast<int>(field));
+      ok = true;
+    } else if constexpr (std::is_arithmetic_v<F> || std::is_same_v<F, T>) {
+      out = value_of(field);
+      ok = true;
+    }
+  });
+  if (!ok) throw name_error("easy::system: parameter '" + std::string(full) + "' is not a number");
+  return out;
+}
+
+template <class C>
+void add_parameter_names(const C&, std::string_view instance, std::vector<layout_entry>& out) {
+  std::size_t j = 0;
+  for (const auto& e : C::parameter_info) out.push_back({joined(instance, e.name), j++, std::string(e.unit)});
+}
+
 
 }  // namespace detail
 
@@ -103,11 +257,17 @@ class system {
   using components_type = typename detail::component_tuple<instances, T>::type;
 
   template <std::size_t I>
-  using component_type = std::tuple_element_t<I, components_type>;
+  using component_type = detail::at_t<I, typename detail::component_tuple<instances, T>::list>;
 
   /// The context type component I sees.
+  /// (Its binding is computed by a free function of the plan's type, not by a member function
+  /// template: a member's name would spell out the model, once per instance.)
   template <std::size_t I>
-  using context_for = context<T, plan_holder, I, component_type<I>>;
+  using context_for =
+      context<T,
+              detail::make_binding<plan.input_offset[I + 1] - plan.input_offset[I],
+                                   plan.instance_names[I].size() + 1>(plan, I),
+              component_type<I>>;
 
   /// Compile-time index of an instance by name (a compile error if there is none).
   template <fixed_string Name>
@@ -177,10 +337,14 @@ class system {
                     T* EASY_RESTRICT y, double t) const {
     if constexpr (well_formed) {
       [&]<std::size_t... G>(std::index_sequence<G...>) EASY_LAMBDA_ALWAYS_INLINE {
-        (call_outputs<plan.schedule[G]>(x, u, dx, y, t), ...);
+        (detail::call_outputs<context_for<plan.schedule[G]>>(std::get<plan.schedule[G]>(components_),
+                                                             x, u, dx, y, t, &run_, frozen_.data()),
+         ...);
       }(std::make_index_sequence<plan.n_groups>{});
       [&]<std::size_t... I>(std::index_sequence<I...>) EASY_LAMBDA_ALWAYS_INLINE {
-        (call_derivatives<I>(x, u, dx, y, t), ...);
+        (detail::call_derivatives<context_for<I>>(std::get<I>(components_), x, u, dx, y, t, &run_,
+                                                  frozen_.data()),
+         ...);
       }(std::make_index_sequence<n_instances>{});
       if (any_frozen_) {
         for (std::size_t k = 0; k < n_states; ++k)
@@ -221,7 +385,7 @@ class system {
   [[nodiscard]] double next_sample_time(double t) const {
     double next = std::numeric_limits<double>::infinity();
     [&]<std::size_t... I>(std::index_sequence<I...>) {
-      ((next = std::min(next, sample_time_of<I>(t))), ...);
+      ((next = std::min(next, detail::sample_time_of(std::get<I>(components_), t))), ...);
     }(std::make_index_sequence<n_instances>{});
     return next;
   }
@@ -230,7 +394,7 @@ class system {
   [[nodiscard]] std::vector<double> time_events() const {
     std::vector<double> times;
     [&]<std::size_t... I>(std::index_sequence<I...>) {
-      (collect_events<I>(times), ...);
+      (detail::collect_time_events(std::get<I>(components_), times), ...);
     }(std::make_index_sequence<n_instances>{});
     std::sort(times.begin(), times.end());
     times.erase(std::unique(times.begin(), times.end()), times.end());
@@ -266,7 +430,7 @@ class system {
     try {
       std::get<I>(components_) = component_type<I>(p);
     } catch (const parameter_error& e) {
-      throw rescoped<I>(e, Name.view());
+      throw detail::rescoped<component_type<I>>(e, Name.view());
     }
   }
 
@@ -275,7 +439,10 @@ class system {
     const auto [i, pname] = split_instance(name, "parameter");
     bool done = false;
     [&]<std::size_t... I>(std::index_sequence<I...>) {
-      ((i == I ? (set_parameter_in<I>(name, pname, value), done = true) : false), ...);
+      ((i == I ? (detail::set_parameter_of<T>(std::get<I>(components_), plan.instance_names[I], name, pname, value),
+                  done = true)
+               : false),
+       ...);
     }(std::make_index_sequence<n_instances>{});
     (void)done;
   }
@@ -285,7 +452,7 @@ class system {
     const auto [i, pname] = split_instance(name, "parameter");
     double out = 0;
     [&]<std::size_t... I>(std::index_sequence<I...>) {
-      ((i == I ? (out = parameter_in<I>(name, pname), true) : false), ...);
+      ((i == I ? (out = detail::parameter_of<T>(std::get<I>(components_), name, pname), true) : false), ...);
     }(std::make_index_sequence<n_instances>{});
     return out;
   }
@@ -294,7 +461,7 @@ class system {
   [[nodiscard]] std::vector<layout_entry> parameters() const {
     std::vector<layout_entry> out;
     [&]<std::size_t... I>(std::index_sequence<I...>) {
-      (add_parameter_names<I>(out), ...);
+      (detail::add_parameter_names(std::get<I>(components_), plan.instance_names[I], out), ...);
     }(std::make_index_sequence<n_instances>{});
     return out;
   }
@@ -492,7 +659,10 @@ class system {
     bool changed = false;
     if constexpr (well_formed && has_update_hooks) {
       [&]<std::size_t... I>(std::index_sequence<I...>) {
-        ((changed = call_update<I>(x.data(), at.dxdt.data(), at.y.data(), t) || changed), ...);
+        ((changed = detail::call_update<context_for<I>>(std::get<I>(components_), x.data(), at.dxdt.data(),
+                                                        at.y.data(), u_.data(), t, &run_, frozen_.data()) ||
+                   changed),
+         ...);
       }(std::make_index_sequence<n_instances>{});
     }
     return changed;
@@ -570,7 +740,10 @@ class system {
   [[nodiscard]] system<Model, U> rebind() const {
     system<Model, U> out;
     [&]<std::size_t... I>(std::index_sequence<I...>) {
-      ((std::get<I>(out.components_) = rebind_component<U, I>()), ...);
+      ((std::get<I>(out.components_) =
+            detail::rebind_component<typename system<Model, U>::template component_type<I>>(
+                std::get<I>(components_))),
+       ...);
     }(std::make_index_sequence<n_instances>{});
     for (std::size_t e = 0; e < n_externals; ++e) out.u_[e] = U(value_of(u_[e]));
     for (std::size_t k = 0; k < n_states; ++k) out.x0_[k] = U(value_of(x0_[k]));
@@ -588,72 +761,13 @@ class system {
 
   static constexpr bool needs_cleared_outputs = [] {
     // An instance that is called twice reads inputs that are not final in its first call.
-    for (std::size_t a = 0; a < plan.n_groups; ++a)
-      for (std::size_t b = a + 1; b < plan.n_groups; ++b)
-        if (plan.schedule[a] == plan.schedule[b]) return true;
+    std::array<bool, n_instances + 1> called{};
+    for (std::size_t g = 0; g < plan.n_groups; ++g) {
+      if (called[plan.schedule[g]]) return true;
+      called[plan.schedule[g]] = true;
+    }
     return false;
   }();
-
-  template <std::size_t I>
-  EASY_ALWAYS_INLINE void call_outputs(const T* x, const T* u, T* dx, T* y, double t) const {
-    using C = component_type<I>;
-    static_assert(detail::has_outputs_hook<context_for<I>, C>,
-                  "easy::system: a component declares output variables (easy::output) but has "
-                  "no `template <class Ctx> void outputs(Ctx& c) const` member");
-    context_for<I> c(x, dx, y, u, t, &run_, frozen_.data());
-    std::get<I>(components_).outputs(c);
-  }
-
-  template <std::size_t I>
-  EASY_ALWAYS_INLINE void call_derivatives(const T* x, const T* u, T* dx, T* y, double t) const {
-    using C = component_type<I>;
-    if constexpr (component_traits<C>::n_states > 0) {
-      static_assert(detail::has_derivatives_hook<context_for<I>, C>,
-                    "easy::system: a component declares states (easy::state) but has no "
-                    "`template <class Ctx> void derivatives(Ctx& c) const` member");
-      context_for<I> c(x, dx, y, u, t, &run_, frozen_.data());
-      std::get<I>(components_).derivatives(c);
-    }
-  }
-
-  template <std::size_t I>
-  bool call_update(T* x, T* dx, T* y, double t) {
-    using C = component_type<I>;
-    if constexpr (detail::has_update_hook<context_for<I>, C>) {
-      context_for<I> c(x, dx, y, u_.data(), t, &run_, frozen_.data(), x);
-      return static_cast<bool>(std::get<I>(components_).update(c));
-    } else {
-      return false;
-    }
-  }
-
-  template <std::size_t I>
-  double sample_time_of(double t) const {
-    if constexpr (detail::has_sample_time_hook<component_type<I>>) {
-      return static_cast<double>(std::get<I>(components_).next_sample_time(t));
-    } else {
-      return std::numeric_limits<double>::infinity();
-    }
-  }
-
-  template <std::size_t I>
-  void collect_events(std::vector<double>& times) const {
-    if constexpr (detail::has_time_events_hook<component_type<I>>) {
-      std::get<I>(components_).time_events([&](double te) { times.push_back(te); });
-    }
-  }
-
-  template <class U, std::size_t I>
-  auto rebind_component() const {
-    using From = component_type<I>;
-    using To = typename system<Model, U>::template component_type<I>;
-    if constexpr (std::is_constructible_v<To, const From&>) {
-      return To(std::get<I>(components_));
-    } else {
-      return To(detail::convert_aggregate<typename To::params>(
-          std::get<I>(components_).parameters()));
-    }
-  }
 
   struct instance_and_name {
     std::size_t instance;
@@ -673,85 +787,6 @@ class system {
     return {i, s.port};
   }
 
-  template <std::size_t I>
-  void set_parameter_in(std::string_view full, std::string_view pname, double value) {
-    using C = component_type<I>;
-    const std::size_t j = parameter_slot<C>(full, pname);
-    auto p = std::get<I>(components_).parameters();
-    bool ok = false;
-    detail::for_each_field(p, [&](auto idx, auto& field) {
-      using F = std::remove_cvref_t<decltype(field)>;
-      if (idx() != j) return;
-      if constexpr (std::is_arithmetic_v<F> || std::is_enum_v<F> || std::is_same_v<F, T>) {
-        if constexpr (std::is_enum_v<F>) {
-          field = static_cast<F>(static_cast<int>(value));
-        } else {
-          field = static_cast<F>(value);
-        }
-        ok = true;
-      }
-    });
-    if (!ok)
-      throw name_error("easy::system: parameter '" + std::string(full) +
-                       "' is not a number; set it with set_params<\"" +
-                       std::string(plan.instance_names[I]) + "\">()");
-    try {
-      std::get<I>(components_) = C(p);
-    } catch (const parameter_error& e) {
-      throw rescoped<I>(e, plan.instance_names[I]);
-    }
-  }
-
-  /// A parameter_error of instance I's component, named with the namespace the compiler gives
-  /// its type (a user's component is not "easy::", whatever its info says); an error of a part
-  /// it holds (a table) keeps its own.
-  template <std::size_t I>
-  static parameter_error rescoped(const parameter_error& e, std::string_view instance) {
-    using C = component_type<I>;
-    if (e.component() == C::info.label()) return e.for_instance(instance, detail::namespace_of<C>());
-    return e.for_instance(instance);
-  }
-
-  template <std::size_t I>
-  [[nodiscard]] double parameter_in(std::string_view full, std::string_view pname) const {
-    using C = component_type<I>;
-    const std::size_t j = parameter_slot<C>(full, pname);
-    const auto& p = std::get<I>(components_).parameters();
-    double out = 0;
-    bool ok = false;
-    detail::for_each_field(p, [&](auto idx, const auto& field) {
-      using F = std::remove_cvref_t<decltype(field)>;
-      if (idx() != j) return;
-      if constexpr (std::is_enum_v<F>) {
-        out = static_cast<double>(static_cast<int>(field));
-        ok = true;
-      } else if constexpr (std::is_arithmetic_v<F> || std::is_same_v<F, T>) {
-        out = value_of(field);
-        ok = true;
-      }
-    });
-    if (!ok) throw name_error("easy::system: parameter '" + std::string(full) + "' is not a number");
-    return out;
-  }
-
-  template <class C>
-  static std::size_t parameter_slot(std::string_view full, std::string_view pname) {
-    for (std::size_t j = 0; j < C::parameter_info.size(); ++j)
-      if (C::parameter_info[j].name == pname) return j;
-    std::vector<std::string> names;
-    for (const auto& e : C::parameter_info) names.emplace_back(e.name);
-    throw name_error("easy::system: no parameter named '" + std::string(full) + "'; " +
-                     std::string(C::info.name) + " has the parameters " + list(names));
-  }
-
-  template <std::size_t I>
-  void add_parameter_names(std::vector<layout_entry>& out) const {
-    using C = component_type<I>;
-    std::size_t j = 0;
-    for (const auto& e : C::parameter_info)
-      out.push_back({detail::joined(plan.instance_names[I], e.name), j++, std::string(e.unit)});
-  }
-
   template <std::size_t N>
   static constexpr std::size_t find_port_index(const std::array<detail::global_port, N>& ports,
                                                std::size_t count, std::string_view name) {
@@ -763,18 +798,7 @@ class system {
     return detail::npos;
   }
 
-  static std::string list(const std::vector<std::string>& names) {
-    std::string s;
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      if (k > 0) s += ", ";
-      if (k == 12) {
-        s += "... (" + std::to_string(names.size()) + " in all)";
-        break;
-      }
-      s += "'" + names[k] + "'";
-    }
-    return s.empty() ? "(none)" : s;
-  }
+  static std::string list(const std::vector<std::string>& names) { return detail::name_list(names); }
   static std::string unknown(std::string_view what, std::string_view name,
                              const std::vector<std::string>& names) {
     return "easy::system: no " + std::string(what) + " named '" + std::string(name) +

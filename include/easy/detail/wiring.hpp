@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string_view>
 
 #include "easy/core/component.hpp"
@@ -52,6 +53,31 @@ struct message_buffer {
   }
 };
 
+/// FNV-1a hash of a name. Name lookups compare hashes first: resolving W wires among N instances
+/// is then O(W N) integer comparisons in constant evaluation, not O(W N) string comparisons (g++
+/// evaluates and caches each string_view comparison as a call of its own: O(N^2) time and memory).
+constexpr std::uint64_t name_hash(std::string_view name) {
+  const char* p = name.data();
+  const std::size_t n = name.size();
+  std::uint64_t h = 14695981039346656037ULL;
+  for (std::size_t k = 0; k < n; ++k) {
+    h ^= static_cast<unsigned char>(p[k]);
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+/// Equality of two names by characters, without a library call.
+constexpr bool same_name(std::string_view a, std::string_view b) {
+  const std::size_t n = a.size();
+  if (n != b.size()) return false;
+  const char* pa = a.data();
+  const char* pb = b.data();
+  for (std::size_t k = 0; k < n; ++k)
+    if (pa[k] != pb[k]) return false;
+  return true;
+}
+
 struct split_name {
   std::string_view instance, port;
   bool dotted = false;
@@ -86,6 +112,10 @@ struct wiring_plan {
                                n_states = NST, n_wires = NW, n_externals = NE;
 
   std::array<std::string_view, NI + 1> instance_names{};
+  std::array<std::uint64_t, NI + 1> instance_hashes{};
+  // Open-addressing hash table of the instance names: slot -> instance index + 1 (0: empty).
+  static constexpr std::size_t n_slots = 2 * NI + 1;
+  std::array<std::size_t, n_slots> instance_slots{};
   std::array<std::string_view, NI + 1> component_names{};
   std::array<std::size_t, NI + 1> input_offset{}, output_offset{}, state_offset{};
 
@@ -113,10 +143,16 @@ struct wiring_plan {
 
   [[nodiscard]] constexpr bool ok() const { return error == wiring_error::none; }
 
+  /// The instance of this name, or npos: O(1) expected (a model of N instances and W wires
+  /// resolves its wires in O(W) steps of constant evaluation, not O(W N)).
   constexpr std::size_t find_instance(std::string_view name) const {
-    for (std::size_t i = 0; i < NI; ++i)
-      if (instance_names[i] == name) return i;
-    return npos;
+    const std::uint64_t h = name_hash(name);
+    for (std::size_t slot = h % n_slots;; slot = (slot + 1) % n_slots) {
+      const std::size_t entry = instance_slots[slot];
+      if (entry == 0) return npos;
+      if (instance_hashes[entry - 1] == h && same_name(instance_names[entry - 1], name))
+        return entry - 1;
+    }
   }
   constexpr std::size_t find_external(std::string_view name) const {
     for (std::size_t e = 0; e < NE; ++e)
@@ -140,6 +176,7 @@ template <class Plan, class Inst>
 constexpr void add_instance(Plan& plan, std::size_t i, std::size_t& ft) {
   using table = table_of<Inst>;
   plan.instance_names[i] = Inst::name.view();
+  plan.instance_hashes[i] = name_hash(plan.instance_names[i]);
   plan.component_names[i] = component_of<Inst>::info.name;
   plan.input_offset[i + 1] = plan.input_offset[i] + table::n_inputs;
   plan.output_offset[i + 1] = plan.output_offset[i] + table::n_outputs;
@@ -175,13 +212,18 @@ constexpr void add_external(Plan& plan, std::size_t e) {
 template <class Plan>
 constexpr void check_names(Plan& plan) {
   constexpr std::size_t NI = Plan::n_instances, NE = Plan::n_externals;
-  for (std::size_t a = 0; a < NI && plan.ok(); ++a)
-    for (std::size_t b = a + 1; b < NI && plan.ok(); ++b)
-      if (plan.instance_names[a] == plan.instance_names[b]) {
-        plan.fail(wiring_error::duplicate_instance);
-        plan.message << "easy::instance: the name `" << plan.instance_names[a]
-                     << "` is given to two instances; rename one of them";
-      }
+  // The instance names into their hash table; a name met twice is an error.
+  for (std::size_t a = 0; a < NI && plan.ok(); ++a) {
+    if (plan.find_instance(plan.instance_names[a]) != npos) {
+      plan.fail(wiring_error::duplicate_instance);
+      plan.message << "easy::instance: the name `" << plan.instance_names[a]
+                   << "` is given to two instances; rename one of them";
+      break;
+    }
+    std::size_t slot = plan.instance_hashes[a] % Plan::n_slots;
+    while (plan.instance_slots[slot] != 0) slot = (slot + 1) % Plan::n_slots;
+    plan.instance_slots[slot] = a + 1;
+  }
   for (std::size_t a = 0; a < NE && plan.ok(); ++a) {
     for (std::size_t b = a + 1; b < NE && plan.ok(); ++b)
       if (plan.external_names[a] == plan.external_names[b]) {
@@ -383,10 +425,18 @@ constexpr void make_schedule(Plan& plan) {
     for_each_dependency(plan, o, [&](std::size_t dep, std::size_t) { r = r && done[dep]; });
     return r;
   };
+  std::size_t first = 0;  // instances before it have no pending output
+  std::array<bool, N + 1> now{};
   while (remaining > 0) {
+    while (first < NI && [&] {
+      for (std::size_t o = plan.output_offset[first]; o < plan.output_offset[first + 1]; ++o)
+        if (!done[o]) return false;
+      return true;
+    }())
+      ++first;
     // Prefer an instance whose pending outputs are all ready: one call finishes it.
     std::size_t pick = npos, partial = npos;
-    for (std::size_t i = 0; i < NI && pick == npos; ++i) {
+    for (std::size_t i = first; i < NI && pick == npos; ++i) {
       bool any = false, all = true;
       for (std::size_t o = plan.output_offset[i]; o < plan.output_offset[i + 1]; ++o) {
         if (done[o]) continue;
@@ -400,7 +450,6 @@ constexpr void make_schedule(Plan& plan) {
     }
     if (pick == npos) pick = partial;
     if (pick == npos) return;  // unreachable once find_loop passed
-    std::array<bool, N + 1> now{};
     for (std::size_t o = plan.output_offset[pick]; o < plan.output_offset[pick + 1]; ++o)
       now[o] = ready(o);
     for (std::size_t o = plan.output_offset[pick]; o < plan.output_offset[pick + 1]; ++o)

@@ -158,22 +158,19 @@ struct json_assignment {
   double value = 0;
 };
 
-/// Sets the numeric parameters in `group` (all of instance `instance`) in one step: the
-/// instance's params are copied, the fields changed, and the component rebuilt once.
-template <class System, std::size_t I>
-bool set_instance_parameters_at(System& sys, const std::string& instance,
-                                const std::vector<const json_assignment*>& group,
-                                const std::string& api) {
-  using instances = typename model_traits<typename System::model_type>::instances;
-  using entry = at_t<I, instances>;
-  if (entry::name.view() != instance) return false;
-  using component = typename System::template component_type<I>;
-  auto p = sys.template params<entry::name>();
+/// The params of one component with the numeric fields that `group` names changed (all of
+/// instance `instance`). Templated on the component, not on the system and the instance's
+/// index: its lambdas and field visits are then compiled once per component type, with short
+/// names (a function per instance of a system would spell out the whole model in every name).
+template <class Component, class Scalar>
+typename Component::params assigned_parameters(typename Component::params p, const std::string& instance,
+                                               const std::vector<const json_assignment*>& group,
+                                               const std::string& api) {
   for (const json_assignment* a : group) {
     const std::string name = a->target.substr(instance.size() + 1);
-    std::size_t slot = component::parameter_info.size();
-    for (std::size_t j = 0; j < component::parameter_info.size(); ++j)
-      if (component::parameter_info[j].name == name) slot = j;
+    std::size_t slot = Component::parameter_info.size();
+    for (std::size_t j = 0; j < Component::parameter_info.size(); ++j)
+      if (Component::parameter_info[j].name == name) slot = j;
     bool set = false;
     // An integer (or enumeration) parameter takes only a whole number within its type's range;
     // a float one only a number within its range (a cast would be undefined or silently wrong).
@@ -192,7 +189,7 @@ bool set_instance_parameters_at(System& sys, const std::string& instance,
           out_of_range(std::is_enum_v<F> ? "a code: a whole number" : "a whole number within the integer's range");
         field = static_cast<F>(static_cast<N>(a->value));
         set = true;
-      } else if constexpr (std::is_arithmetic_v<F> || std::is_same_v<F, typename System::scalar>) {
+      } else if constexpr (std::is_arithmetic_v<F> || std::is_same_v<F, Scalar>) {
         field = static_cast<F>(a->value);
         if (!std::isfinite(static_cast<double>(value_of(field)))) out_of_range("beyond the range of its type");
         set = true;
@@ -201,6 +198,21 @@ bool set_instance_parameters_at(System& sys, const std::string& instance,
     if (!set)
       throw data_error(api + a->key + ": parameter '" + a->target + "' is not a number");
   }
+  return p;
+}
+
+/// Sets the numeric parameters in `group` (all of instance `instance`) in one step: the
+/// instance's params are copied, the fields changed, and the component rebuilt once.
+template <class System, std::size_t I>
+bool set_instance_parameters_at(System& sys, const std::string& instance,
+                                const std::vector<const json_assignment*>& group,
+                                const std::string& api) {
+  using instances = typename model_traits<typename System::model_type>::instances;
+  using entry = at_t<I, instances>;
+  if (entry::name.view() != instance) return false;
+  using component = typename System::template component_type<I>;
+  const auto p = assigned_parameters<component, typename System::scalar>(
+      sys.template params<entry::name>(), instance, group, api);
   try {
     sys.template set_params<entry::name>(p);
   } catch (const parameter_error& e) {
