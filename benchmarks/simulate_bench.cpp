@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <functional>
+#include <vector>
 
 #include "easy/analysis/simulate.hpp"
 #include "easy/detail/odeint.hpp"
@@ -61,6 +62,33 @@ void BM_dopri5_direct_odeint(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_dopri5_direct_odeint)->Unit(benchmark::kMicrosecond);
+
+// The same loop keeping what it samples, as easy::simulate does: the 1,001 rows (time and the
+// signal) in two reserved vectors.
+void BM_dopri5_direct_odeint_stored(benchmark::State& st) {
+  for (auto _ : st) {
+    auto dense = easy::detail::make_dense_dopri5<bench::state>(1e-10, 1e-8, 0);
+    dense.initialize(bench::state::Zero(), 0.0, 1e-3);
+    bench::state x;
+    std::vector<double> time, theta;
+    time.reserve(1001);
+    theta.reserve(1001);
+    time.push_back(0);
+    theta.push_back(0);
+    int k = 1;
+    while (dense.current_time() < 10) {
+      dense.do_step(std::cref(fused_sys));
+      for (; k <= 1000 && k * 0.01 <= dense.current_time(); ++k) {
+        dense.calc_state(k * 0.01, x);
+        time.push_back(k * 0.01);
+        theta.push_back(x[0]);
+      }
+    }
+    benchmark::DoNotOptimize(time.data());
+    benchmark::DoNotOptimize(theta.data());
+  }
+}
+BENCHMARK(BM_dopri5_direct_odeint_stored)->Unit(benchmark::kMicrosecond);
 
 void BM_dopri5_easy_simulate(benchmark::State& st) {
   for (auto _ : st) {

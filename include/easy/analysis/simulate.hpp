@@ -716,6 +716,8 @@ class simulation_run {
     res_.final_state = x0;
     res_.final_time = o.t0;
     row_.resize(refs_.size());
+    if (record_states_only_)
+      for (const auto& r : refs_) state_columns_.push_back(static_cast<Eigen::Index>(r.index));
     for (const auto& e : o.events) {
       event_refs_.push_back(Sys::signal(e.signal));
       states_only_ = states_only_ && event_refs_.back().kind == signal_kind::state;
@@ -991,7 +993,19 @@ class simulation_run {
     return k >= last_print_ ? o_.t1 : o_.t0 + static_cast<double>(k) * interval_;
   }
 
-  void record(const state& x, double t) {
+  /// One recorded row at (x, t): a recording of states only is gathered from x in line (the
+  /// print loop of a cheap model spends most of its per-row time here).
+  EASY_ALWAYS_INLINE void record(const state& x, double t) {
+#if !EASY_CHECK_FEEDTHROUGH
+    if (record_states_only_ && o_.on_row.call == nullptr) {
+      res_.history.append_gathered(t, x, state_columns_.data());
+      return;
+    }
+#endif
+    record_row(x, t);
+  }
+
+  void record_row(const state& x, double t) {
 #if EASY_CHECK_FEEDTHROUGH
     if (const std::string port = sys_.undeclared_feedthrough(x, t); !port.empty())
       throw simulation_error(
@@ -1096,6 +1110,7 @@ class simulation_run {
   simulation_result<state> res_{};
   std::vector<signal_ref> refs_, event_refs_;
   std::vector<double> row_, g_prev_, g_now_, g_try_, candidate_;
+  std::vector<Eigen::Index> state_columns_;  // the state index of each recorded column
   std::vector<bool> fresh_;   // the event fired at the current start time
   std::vector<bool> rising_;  // the direction of the located crossing
   std::vector<double> stops_;

@@ -43,6 +43,13 @@ class time_history {
     time_.push_back(t);
     for (std::size_t c = 0; c < row.size(); ++c) data_[c].push_back(row[c]);
   }
+  /// Appends one row gathered from `values` at `index[c]` for column c (the driver's recording
+  /// of states: no row buffer and no size check, the caller built `index` for these columns).
+  template <class Values, class Index>
+  void append_gathered(double t, const Values& values, const Index* index) {
+    time_.push_back(t);
+    for (std::size_t c = 0; c < data_.size(); ++c) data_[c].push_back(values[index[c]]);
+  }
   void reserve(std::size_t rows) {
     time_.reserve(rows);
     for (auto& col : data_) col.reserve(rows);
