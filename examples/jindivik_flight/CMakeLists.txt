@@ -6,7 +6,10 @@ if(NOT TARGET nlohmann_json::nlohmann_json)
 endif()
 add_executable(jindivik_flight jindivik_flight.cpp)
 target_link_libraries(jindivik_flight PRIVATE easy_internal nlohmann_json::nlohmann_json)
+# EASY_DUAL_NO_FORCED_INLINE: the dual-number copies of the model (trim's and linearize's
+# Jacobians) compile without forced inlining: about a quarter less compile time, the same CSV
+# and report (docs/build_time.md).
 target_compile_definitions(jindivik_flight PRIVATE
-  JINDIVIK_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/jindivik.json")
+  JINDIVIK_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/jindivik.json" EASY_DUAL_NO_FORCED_INLINE)
 # GCC 12 reports a false -Wuse-after-free inside Eigen's EigenSolver<complex> (a known GCC 12 false positive).
 target_compile_options(jindivik_flight PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-use-after-free>)
