@@ -154,11 +154,17 @@ template <template <class> class Pred, class Kept, class... E>
 struct filter_impl {
   using type = typename join2<Kept, typename join_short<keep_t<Pred, E>...>::type>::type;
 };
-template <template <class> class Pred, class Kept, class E0, class E1, class E2, class E3, class E4, class E5, class E6, class E7, class E8, class E9, class E10, class E11, class E12, class E13, class E14, class E15, class... Rest>
-struct filter_impl<Pred, Kept, E0, E1, E2, E3, E4, E5, E6, E7, E8, E9, E10, E11, E12, E13, E14, E15, Rest...> {
-  using type = typename filter_impl<
-      Pred, typename join2<Kept, typename join_short<keep_t<Pred, E0>, keep_t<Pred, E1>, keep_t<Pred, E2>, keep_t<Pred, E3>, keep_t<Pred, E4>, keep_t<Pred, E5>, keep_t<Pred, E6>, keep_t<Pred, E7>, keep_t<Pred, E8>, keep_t<Pred, E9>, keep_t<Pred, E10>, keep_t<Pred, E11>, keep_t<Pred, E12>, keep_t<Pred, E13>, keep_t<Pred, E14>, keep_t<Pred, E15>>::type>::type,
-      Rest...>::type;
+template <template <class> class Pred, class Kept, class E0, class E1, class E2, class E3,
+          class E4, class E5, class E6, class E7, class E8, class E9, class E10, class E11,
+          class E12, class E13, class E14, class E15, class... Rest>
+struct filter_impl<Pred, Kept, E0, E1, E2, E3, E4, E5, E6, E7, E8, E9, E10, E11, E12, E13, E14,
+                   E15, Rest...> {
+  using step = typename join_short<
+      keep_t<Pred, E0>, keep_t<Pred, E1>, keep_t<Pred, E2>, keep_t<Pred, E3>, keep_t<Pred, E4>,
+      keep_t<Pred, E5>, keep_t<Pred, E6>, keep_t<Pred, E7>, keep_t<Pred, E8>, keep_t<Pred, E9>,
+      keep_t<Pred, E10>, keep_t<Pred, E11>, keep_t<Pred, E12>, keep_t<Pred, E13>,
+      keep_t<Pred, E14>, keep_t<Pred, E15>>::type;
+  using type = typename filter_impl<Pred, typename join2<Kept, step>::type, Rest...>::type;
 };
 template <template <class> class Pred, class... E>
 using filter = typename filter_impl<Pred, type_list<>, E...>::type;
