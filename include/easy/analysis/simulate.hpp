@@ -893,8 +893,11 @@ class simulation_run {
           if constexpr (Sys::has_update_hooks)
             changed = have_step_end_ ? sys_.update(x_, t_, step_end_) : sys_.update(x_, t_);
         }
-        while (next_print_ <= last_print_ && print_time(next_print_) <= t_end + snap_tol_) {
-          const double tp = std::min(print_time(next_print_), t_end);
+        // The print time is computed once a row (record() stores through pointers, so the
+        // compiler cannot keep it across the call).
+        for (double due = print_time(next_print_);
+             next_print_ <= last_print_ && due <= t_end + snap_tol_; due = print_time(++next_print_)) {
+          const double tp = std::min(due, t_end);
           if (event && tp >= t_event) {
             record(x_event_, tp);
           } else if (tp >= t1) {
@@ -903,7 +906,6 @@ class simulation_run {
             st.interpolate(std::max(tp, st.t_prev()), x_print_);
             record(x_print_, tp);
           }
-          ++next_print_;
         }
         if (event) {
           if (fire_state_events(st, on_event, t_event)) return;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "easy/core/errors.hpp"
+#include "easy/detail/inline.hpp"
 
 namespace easy {
 
@@ -48,7 +49,7 @@ class time_history {
   template <class Values, class Index>
   void append_gathered(double t, const Values& values, const Index* index) {
     time_.push_back(t);
-    for (std::size_t c = 0; c < data_.size(); ++c) data_[c].push_back(values[index[c]]);
+    for (auto& column : data_) column.push_back(values[*index++]);
   }
   void reserve(std::size_t rows) {
     time_.reserve(rows);

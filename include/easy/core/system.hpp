@@ -509,32 +509,9 @@ class system {
   /// carries one and the same known unit (a lag fed by a pitch attitude in deg is in deg, an
   /// integrator of it in deg*s); else the declared unit. A block whose gain converts units
   /// gets its unit from a port_unit entry.
-  [[nodiscard]] static std::string resolved_unit(const detail::global_port& gp, int depth = 0) {
-    if (const std::string_view set = unit_override(gp); !set.empty()) return std::string(set);
-    const std::string_view declared = gp.port.unit;
-    const std::size_t instance = gp.instance;
-    const auto at = declared.find("any");
-    if (at == std::string_view::npos || depth > 16) return std::string(declared);
-    std::string common;
-    for (std::size_t k = plan.input_offset[instance]; k < plan.input_offset[instance + 1]; ++k) {
-      if (plan.inputs[k].port.unit != "any") continue;
-      const detail::input_source& src = plan.sources[k];
-      std::string u;
-      if (src.kind == detail::source_kind::external) {
-        u = std::string(plan.external_units[src.index]);
-      } else if (src.kind == detail::source_kind::output) {
-        u = resolved_unit(plan.outputs[src.index], depth + 1);
-      } else if (src.kind == detail::source_kind::state) {
-        u = resolved_unit(plan.states[src.index], depth + 1);
-      } else {
-        continue;  // a constant (an input's default) says nothing about units
-      }
-      if (u.empty() || u.find("any") != std::string::npos || (!common.empty() && u != common))
-        return std::string(declared);
-      common = u;
-    }
-    if (common.empty()) return std::string(declared);
-    return std::string(declared.substr(0, at)) + common + std::string(declared.substr(at + 3));
+  [[nodiscard]] static std::string resolved_unit(const detail::global_port& gp) {
+    unit_path path{};
+    return resolved_unit_on(gp, path, 0);
   }
 
   void set_initial(std::string_view name, const T& value) { x0_[state_index(name)] = value; }
@@ -756,6 +733,42 @@ class system {
   }
 
  private:
+  /// resolved_unit's search: `path` holds the ports being resolved (depth of them). A port met
+  /// again on its own path (a loop of generic blocks) resolves as its declared unit, which is
+  /// what the search around the loop up to the depth limit would give, without the walk.
+  static constexpr int max_unit_depth = 16;
+  using unit_path = std::array<const detail::global_port*, max_unit_depth + 1>;
+  static std::string resolved_unit_on(const detail::global_port& gp, unit_path& path, int depth) {
+    if (const std::string_view set = unit_override(gp); !set.empty()) return std::string(set);
+    const std::string_view declared = gp.port.unit;
+    const std::size_t instance = gp.instance;
+    const auto at = declared.find("any");
+    if (at == std::string_view::npos || depth > max_unit_depth) return std::string(declared);
+    for (int d = 0; d < depth; ++d)
+      if (path[static_cast<std::size_t>(d)] == &gp) return std::string(declared);
+    path[static_cast<std::size_t>(depth)] = &gp;
+    std::string common;
+    for (std::size_t k = plan.input_offset[instance]; k < plan.input_offset[instance + 1]; ++k) {
+      if (plan.inputs[k].port.unit != "any") continue;
+      const detail::input_source& src = plan.sources[k];
+      std::string u;
+      if (src.kind == detail::source_kind::external) {
+        u = std::string(plan.external_units[src.index]);
+      } else if (src.kind == detail::source_kind::output) {
+        u = resolved_unit_on(plan.outputs[src.index], path, depth + 1);
+      } else if (src.kind == detail::source_kind::state) {
+        u = resolved_unit_on(plan.states[src.index], path, depth + 1);
+      } else {
+        continue;  // a constant (an input's default) says nothing about units
+      }
+      if (u.empty() || u.find("any") != std::string::npos || (!common.empty() && u != common))
+        return std::string(declared);
+      common = u;
+    }
+    if (common.empty()) return std::string(declared);
+    return std::string(declared.substr(0, at)) + common + std::string(declared.substr(at + 3));
+  }
+
   template <class, class>
   friend class system;
 
