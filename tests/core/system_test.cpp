@@ -209,6 +209,31 @@ TEST(System, IsAValueTypeWithoutVirtualFunctions) {
   static_assert(std::is_same_v<easy::system<spring_mass>::state_type, Eigen::Matrix<double, 2, 1>>);
 }
 
+TEST(System, CopiesAndAssignmentsHoldTheirOwnComponents) {
+  easy::system<chain> sys;
+  sys.set_params<"first">({.k = 2});
+  sys.set_params<"lag">({.gain = 3, .tc = 0.5});
+  easy::system<chain> copy(sys);
+  copy.set_params<"first">({.k = 7});
+  easy::system<chain> assigned;
+  assigned = copy;
+  assigned.set_params<"lag">({.gain = 4, .tc = 0.25});
+  EXPECT_DOUBLE_EQ(sys.params<"first">().k, 2.0);
+  EXPECT_DOUBLE_EQ(copy.params<"first">().k, 7.0);
+  EXPECT_DOUBLE_EQ(assigned.params<"first">().k, 7.0);
+  EXPECT_DOUBLE_EQ(copy.params<"lag">().tc, 0.5);
+  EXPECT_DOUBLE_EQ(assigned.params<"lag">().tc, 0.25);
+  // components() holds the instances in the model's order (chain lists "first" third).
+  const auto& all = sys.components();
+  EXPECT_EQ(&easy::detail::get_component<2>(all), &sys.component<"first">());
+  EXPECT_EQ(&easy::detail::get_component<3>(all), &sys.component_at<3>());
+  static_assert(std::is_same_v<std::remove_cvref_t<decltype(easy::detail::get_component<3>(all))>,
+                               easy::first_order_lag<double>>);
+  // A default system value-initializes its components: the same as a default component.
+  const easy::system<chain> fresh;
+  EXPECT_DOUBLE_EQ(fresh.params<"first">().k, easy_test::gain<double>().parameters().k);
+}
+
 TEST(System, IntegratesWithOdeintSteppersDirectly) {
   namespace odeint = boost::numeric::odeint;
   easy::system<spring_mass> sys;

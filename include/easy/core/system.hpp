@@ -18,7 +18,6 @@
 #include <memory>
 #include <string>
 #include <string_view>
-#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -55,12 +54,39 @@ struct signal_ref {
 
 namespace detail {
 
+/// One component of a system's storage: the base `component_slot<I, C>` holds component I.
+template <std::size_t I, class C>
+struct component_slot {
+  [[no_unique_address]] C value = C();  // value-initialized, as a std::tuple element is
+};
+
+/// The components of a system, each in one base `component_slot<I, C>` of a single class. (A
+/// std::tuple is a chain of N classes, each holding the rest of the pack, and every std::get
+/// deduces against it: O(N^2) template arguments for N components.) A value type: copies,
+/// assigns and default-constructs member by member, as the tuple did.
+template <class Seq, class... C>
+struct component_storage;
+template <std::size_t... I, class... C>
+struct component_storage<std::index_sequence<I...>, C...> : component_slot<I, C>... {};
+
+/// Component I of a storage, picked by deduction against its bases (no recursion; the function's
+/// name spells out one component, not the whole storage).
+template <std::size_t I, class C>
+constexpr C& get_component(component_slot<I, C>& s) noexcept {
+  return s.value;
+}
+template <std::size_t I, class C>
+constexpr const C& get_component(const component_slot<I, C>& s) noexcept {
+  return s.value;
+}
+
 template <class List, class T>
-struct component_tuple;
+struct component_list;
 template <class... Inst, class T>
-struct component_tuple<type_list<Inst...>, T> {
-  using type = std::tuple<typename Inst::template type<T>...>;
+struct component_list<type_list<Inst...>, T> {
   using list = type_list<typename Inst::template type<T>...>;
+  using storage = component_storage<std::index_sequence_for<Inst...>,
+                                    typename Inst::template type<T>...>;
 };
 
 template <class Model>
@@ -254,10 +280,11 @@ class system {
   using state_type = Eigen::Matrix<T, static_cast<int>(n_states), 1>;
   using input_type = Eigen::Matrix<T, static_cast<int>(n_externals), 1>;
   using output_type = Eigen::Matrix<T, static_cast<int>(n_outputs), 1>;
-  using components_type = typename detail::component_tuple<instances, T>::type;
+  /// The components (see components()).
+  using components_type = typename detail::component_list<instances, T>::storage;
 
   template <std::size_t I>
-  using component_type = detail::at_t<I, typename detail::component_tuple<instances, T>::list>;
+  using component_type = detail::at_t<I, typename detail::component_list<instances, T>::list>;
 
   /// The context type component I sees.
   /// (Its binding is computed by a free function of the plan's type, not by a member function
@@ -337,13 +364,14 @@ class system {
                     T* EASY_RESTRICT y, double t) const {
     if constexpr (well_formed) {
       [&]<std::size_t... G>(std::index_sequence<G...>) EASY_LAMBDA_ALWAYS_INLINE {
-        (detail::call_outputs<context_for<plan.schedule[G]>>(std::get<plan.schedule[G]>(components_),
-                                                             x, u, dx, y, t, &run_, frozen_.data()),
+        (detail::call_outputs<context_for<plan.schedule[G]>>(
+             detail::get_component<plan.schedule[G]>(components_), x, u, dx, y, t, &run_,
+             frozen_.data()),
          ...);
       }(std::make_index_sequence<plan.n_groups>{});
       [&]<std::size_t... I>(std::index_sequence<I...>) EASY_LAMBDA_ALWAYS_INLINE {
-        (detail::call_derivatives<context_for<I>>(std::get<I>(components_), x, u, dx, y, t, &run_,
-                                                  frozen_.data()),
+        (detail::call_derivatives<context_for<I>>(detail::get_component<I>(components_), x, u, dx,
+                                                  y, t, &run_, frozen_.data()),
          ...);
       }(std::make_index_sequence<n_instances>{});
       if (any_frozen_) {
@@ -385,7 +413,8 @@ class system {
   [[nodiscard]] double next_sample_time(double t) const {
     double next = std::numeric_limits<double>::infinity();
     [&]<std::size_t... I>(std::index_sequence<I...>) {
-      ((next = std::min(next, detail::sample_time_of(std::get<I>(components_), t))), ...);
+      ((next = std::min(next, detail::sample_time_of(detail::get_component<I>(components_), t))),
+       ...);
     }(std::make_index_sequence<n_instances>{});
     return next;
   }
@@ -394,7 +423,7 @@ class system {
   [[nodiscard]] std::vector<double> time_events() const {
     std::vector<double> times;
     [&]<std::size_t... I>(std::index_sequence<I...>) {
-      (detail::collect_time_events(std::get<I>(components_), times), ...);
+      (detail::collect_time_events(detail::get_component<I>(components_), times), ...);
     }(std::make_index_sequence<n_instances>{});
     std::sort(times.begin(), times.end());
     times.erase(std::unique(times.begin(), times.end()), times.end());
@@ -409,12 +438,15 @@ class system {
 
   template <fixed_string Name>
   const auto& component() const {
-    return std::get<instance_index<Name>()>(components_);
+    return detail::get_component<instance_index<Name>()>(components_);
   }
   template <std::size_t I>
   const auto& component_at() const {
-    return std::get<I>(components_);
+    static_assert(I < n_instances, "easy::system::component_at: the index must be below n_instances");
+    return detail::get_component<I>(components_);
   }
+  /// All components, in the order of the model's instances: component I of the result c is
+  /// `easy::detail::get_component<I>(c)`, the same as component_at<I>().
   [[nodiscard]] const components_type& components() const { return components_; }
 
   template <fixed_string Name>
@@ -428,7 +460,7 @@ class system {
   void set_params(const typename component_type<instance_index<Name>()>::params& p) {
     constexpr std::size_t I = instance_index<Name>();
     try {
-      std::get<I>(components_) = component_type<I>(p);
+      detail::get_component<I>(components_) = component_type<I>(p);
     } catch (const parameter_error& e) {
       throw detail::rescoped<component_type<I>>(e, Name.view());
     }
@@ -439,7 +471,8 @@ class system {
     const auto [i, pname] = split_instance(name, "parameter");
     bool done = false;
     [&]<std::size_t... I>(std::index_sequence<I...>) {
-      ((i == I ? (detail::set_parameter_of<T>(std::get<I>(components_), plan.instance_names[I], name, pname, value),
+      ((i == I ? (detail::set_parameter_of<T>(detail::get_component<I>(components_),
+                                              plan.instance_names[I], name, pname, value),
                   done = true)
                : false),
        ...);
@@ -452,7 +485,11 @@ class system {
     const auto [i, pname] = split_instance(name, "parameter");
     double out = 0;
     [&]<std::size_t... I>(std::index_sequence<I...>) {
-      ((i == I ? (out = detail::parameter_of<T>(std::get<I>(components_), name, pname), true) : false), ...);
+      ((i == I ? (out = detail::parameter_of<T>(detail::get_component<I>(components_), name,
+                                                pname),
+                  true)
+               : false),
+       ...);
     }(std::make_index_sequence<n_instances>{});
     return out;
   }
@@ -461,7 +498,9 @@ class system {
   [[nodiscard]] std::vector<layout_entry> parameters() const {
     std::vector<layout_entry> out;
     [&]<std::size_t... I>(std::index_sequence<I...>) {
-      (detail::add_parameter_names(std::get<I>(components_), plan.instance_names[I], out), ...);
+      (detail::add_parameter_names(detail::get_component<I>(components_), plan.instance_names[I],
+                                   out),
+       ...);
     }(std::make_index_sequence<n_instances>{});
     return out;
   }
@@ -636,8 +675,9 @@ class system {
     bool changed = false;
     if constexpr (well_formed && has_update_hooks) {
       [&]<std::size_t... I>(std::index_sequence<I...>) {
-        ((changed = detail::call_update<context_for<I>>(std::get<I>(components_), x.data(), at.dxdt.data(),
-                                                        at.y.data(), u_.data(), t, &run_, frozen_.data()) ||
+        ((changed = detail::call_update<context_for<I>>(detail::get_component<I>(components_),
+                                                        x.data(), at.dxdt.data(), at.y.data(),
+                                                        u_.data(), t, &run_, frozen_.data()) ||
                    changed),
          ...);
       }(std::make_index_sequence<n_instances>{});
@@ -717,9 +757,9 @@ class system {
   [[nodiscard]] system<Model, U> rebind() const {
     system<Model, U> out;
     [&]<std::size_t... I>(std::index_sequence<I...>) {
-      ((std::get<I>(out.components_) =
+      ((detail::get_component<I>(out.components_) =
             detail::rebind_component<typename system<Model, U>::template component_type<I>>(
-                std::get<I>(components_))),
+                detail::get_component<I>(components_))),
        ...);
     }(std::make_index_sequence<n_instances>{});
     for (std::size_t e = 0; e < n_externals; ++e) out.u_[e] = U(value_of(u_[e]));
