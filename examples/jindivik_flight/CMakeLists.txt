@@ -4,7 +4,9 @@ if(NOT TARGET nlohmann_json::nlohmann_json)
   message(STATUS "easy: nlohmann_json not found; examples/jindivik_flight is not built")
   return()
 endif()
-add_executable(jindivik_flight jindivik_flight.cpp)
+# Two translation units, one model each: the airframe's trims and modes, and the closed loop
+# with main. They compile in parallel (docs/build_time.md).
+add_executable(jindivik_flight jindivik_flight.cpp jindivik_airframe.cpp)
 target_link_libraries(jindivik_flight PRIVATE easy_internal nlohmann_json::nlohmann_json)
 # EASY_DUAL_NO_FORCED_INLINE: the dual-number copies of the model (trim's and linearize's
 # Jacobians) compile without forced inlining: about a quarter less compile time, the same CSV

@@ -11,15 +11,12 @@
 #include "easy/core/system.hpp"
 #include "jindivik_data.hpp"
 #include "jindivik_model.hpp"
+#include "jindivik_point.hpp"
 
 namespace jindivik {
 
 inline constexpr double knot = 1.6878098571;  // ft/s (1852 m / 3600 s / 0.3048 m)
 inline constexpr double step = 0.01;          // s, the fixed step of the run (and of RA)
-
-struct flight_point {
-  double u = 0, w = 0, pit = 0, pla = 0, de = 0;
-};
 
 /// Trims the bare airframe at airspeed vt [ft/s], altitude h [ft] and flight-path angle
 /// gamma [deg]: free u, w, PIT (and v, p, r, ROL), PLA and elevator; z and YAW held.
