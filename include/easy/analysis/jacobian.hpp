@@ -44,8 +44,11 @@
 /// An evaluator holds its own work buffers: use one per thread.
 ///
 /// Speed: the derivative arithmetic is SIMD-bound; built for x86-64-v3 (AVX2, FMA) a state
-/// Jacobian costs about 4-5 right-hand sides on a 12-state six-DOF model, for baseline x86-64
-/// 6-10 (docs/benchmarks.md, "Jacobians").
+/// Jacobian costs about 4-5 right-hand sides on a 12-state six-DOF model, run with SSE2 only
+/// 6-10. With g++ on x86-64 Linux the AD evaluation on easy::dual is also compiled for AVX2
+/// and that copy is chosen at load time on a CPU that has it (same results bit for bit): a
+/// default x86-64 build then costs about 4.2 (docs/benchmarks.md, "Jacobians"). Opt out with
+/// EASY_NO_TARGET_CLONES (easy/detail/target_clones.hpp).
 ///
 /// Size limit: the Jacobian matrices are fixed-size Eigen matrices, so Eigen's limit on
 /// fixed-size objects (EIGEN_STACK_ALLOCATION_LIMIT, 128 KiB) bounds n_states at about 128.
@@ -62,6 +65,7 @@
 #include "easy/core/dual.hpp"
 #include "easy/core/scalar.hpp"
 #include "easy/core/system.hpp"
+#include "easy/detail/target_clones.hpp"
 
 namespace easy {
 
@@ -412,8 +416,16 @@ class jacobian_evaluator {
   }
   void evaluate(double t) {
     for (auto& y : ys_) traits::set_constant(y, 0);
-    ad_.evaluate_raw(xs_.data(), us_.data(), dxs_.data(), ys_.data(), t);
+    if constexpr (EASY_AD_CLONES && is_dual_v<Scalar>)
+      evaluate_dual(t);
+    else
+      ad_.evaluate_raw(xs_.data(), us_.data(), dxs_.data(), ys_.data(), t);
     ++passes_;
+  }
+  // On easy::dual: compiled for AVX2 and for the build's target, chosen at load time
+  // (easy/detail/target_clones.hpp); the same results bit for bit.
+  EASY_AD_TARGET_CLONES void evaluate_dual(double t) {
+    ad_.evaluate_raw(xs_.data(), us_.data(), dxs_.data(), ys_.data(), t);
   }
 
   system_type base_;

@@ -30,6 +30,7 @@
 #include "easy/core/warnings.hpp"
 #include "easy/detail/aggregate.hpp"
 #include "easy/detail/inline.hpp"
+#include "easy/detail/target_clones.hpp"
 #include "easy/detail/wiring.hpp"
 
 namespace easy {
@@ -105,6 +106,8 @@ EASY_ALWAYS_INLINE void call_outputs(const C& component, const T* x, const T* u,
                 "easy::system: a component declares output variables (easy::output) but has "
                 "no `template <class Ctx> void outputs(Ctx& c) const` member");
   Ctx c(x, dx, y, u, t, run, frozen);
+  // Lets jacobian_evaluator's AVX2 clone inline the hook (easy/detail/target_clones.hpp).
+  if constexpr (!std::is_same_v<T, double>) EASY_AD_CLONE_BARRIER(c);
   component.outputs(c);
 }
 
@@ -116,6 +119,7 @@ EASY_ALWAYS_INLINE void call_derivatives(const C& component, const T* x, const T
                   "easy::system: a component declares states (easy::state) but has no "
                   "`template <class Ctx> void derivatives(Ctx& c) const` member");
     Ctx c(x, dx, y, u, t, run, frozen);
+    if constexpr (!std::is_same_v<T, double>) EASY_AD_CLONE_BARRIER(c);
     component.derivatives(c);
   }
 }
