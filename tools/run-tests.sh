@@ -15,8 +15,15 @@ jobs=$(nproc)
 #
 # The examples and benchmarks are only compile-checked here, at -O1 too (EASY_CHECK_OPTIMIZATION),
 # except the README's landing example, which keeps -O3: the README's first command builds it so.
+#
+# EASY_NO_TARGET_CLONES: the suite builds without the AVX2 copy of the AD evaluation
+# (easy/detail/target_clones.hpp), which compiles a model's dual right-hand side a second time
+# (paired compiles, 2026-12-18: simulate_stiff_test at -O1 27.4 -> 36.2 s, jacobian_bench
+# 46.9 -> 67.8 s) and would take this run past its budget. tests/analysis/jacobian_clones_test.cpp
+# lifts the option and tests the copy, bit for bit against the uncloned evaluation.
 echo "== release build: the test suite"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DEASY_TEST_OPTIMIZATION=-O1 -DEASY_CHECK_OPTIMIZATION=-O1
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DEASY_TEST_OPTIMIZATION="-O1;-DEASY_NO_TARGET_CLONES" \
+      -DEASY_CHECK_OPTIMIZATION="-O1;-DEASY_NO_TARGET_CLONES"
 cmake --build build -j"$jobs" --target easy_tests
 ctest --test-dir build --output-on-failure -j"$jobs"
 

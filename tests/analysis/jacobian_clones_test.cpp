@@ -4,6 +4,10 @@
 // CPU that has it) equals, bit for bit, the one from the same AD scalar through
 // system::evaluate, which is not cloned and runs the build's target code. A contracted
 // multiply-add or a reassociation in either copy would change the last bits.
+// tools/run-tests.sh builds the suite with EASY_NO_TARGET_CLONES (compile time); this file is
+// the one that tests the clones, so it lifts the option before any easy header.
+#undef EASY_NO_TARGET_CLONES
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -113,6 +117,7 @@ TEST(JacobianClones, AvxCopyMatchesTheUnclonedEvaluationBitForBit) {
 #if defined(__x86_64__) && defined(__GNUC__)
   ::testing::Test::RecordProperty("avx2", __builtin_cpu_supports("avx2") ? 1 : 0);
 #endif
+  if (!EASY_AD_CLONES) GTEST_SKIP() << "no AVX2 clones in this build (target_clones.hpp)";
   expect_same_bits_as_uncloned<6>();  // one pass; 6 directions: one ymm and one xmm register
   expect_same_bits_as_uncloned<4>();  // two passes, the second with 2 of 4 directions seeded
   expect_same_bits_as_uncloned<8>();  // one pass, two unused directions
