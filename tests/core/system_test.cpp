@@ -8,6 +8,8 @@
 #include <unsupported/Eigen/AutoDiff>
 #include <cmath>
 #include <functional>
+#include <string_view>
+#include <typeinfo>
 #include <type_traits>
 
 #include "easy/analysis/simulate.hpp"
@@ -36,6 +38,37 @@ TEST(System, EvaluationOrderFollowsTheWiringNotTheDeclarationOrder) {
   const auto snap = sys.evaluate(sys.initial_state(), 0.0);
   EXPECT_DOUBLE_EQ(snap[sys.signal("third.y")], 30.0);
   EXPECT_DOUBLE_EQ(snap.dxdt[0], 30.0 / 0.5);
+}
+
+// The same model named by a class derived from easy::model<...>: the same system, under a
+// name that no longer spells out every instance and wire.
+struct named_chain : chain {};
+
+TEST(System, ANamedModelIsTheSameSystemUnderAShortName) {
+  static_assert(std::is_same_v<easy::model_traits<named_chain>::instances,
+                               easy::model_traits<chain>::instances>);
+  static_assert(std::is_same_v<easy::model_traits<named_chain>::connects,
+                               easy::model_traits<chain>::connects>);
+  easy::system<named_chain> named;
+  easy::system<chain> plain;
+  ASSERT_EQ(named.layout().size(), 1u);
+  EXPECT_EQ(named.layout()[0].name, plain.layout()[0].name);
+  named.set_params<"first">({.k = 2});
+  plain.set_params<"first">({.k = 2});
+  named.set_params<"lag">({.gain = 1, .tc = 0.5});
+  plain.set_params<"lag">({.gain = 1, .tc = 0.5});
+  named.set_input("u", 1.0);
+  plain.set_input("u", 1.0);
+  const auto a = named.evaluate(named.initial_state(), 0.0);
+  const auto b = plain.evaluate(plain.initial_state(), 0.0);
+  EXPECT_DOUBLE_EQ(a[named.signal("third.y")], b[plain.signal("third.y")]);
+  EXPECT_DOUBLE_EQ(a.dxdt[0], b.dxdt[0]);
+  // The mangled name of the system type: the named model's is a few dozen characters, the
+  // plain one's carries every entry.
+  const std::string_view short_name = typeid(easy::system<named_chain>).name();
+  const std::string_view long_name = typeid(easy::system<chain>).name();
+  EXPECT_LT(short_name.size(), 80u) << short_name;
+  EXPECT_GT(long_name.size(), 4 * short_name.size()) << long_name;
 }
 
 // A mass whose position (a state-only output) feeds a spring whose force feeds back into the

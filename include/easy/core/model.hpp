@@ -187,9 +187,31 @@ using at_t = typename at<I, List>::type;
 
 }  // namespace detail
 
-/// The parts of a model, as type lists.
+namespace detail {
+/// The easy::model<...> a model is or derives from (declared only: for decltype).
+template <class... E>
+model<E...> model_base(const model<E...>&);
+
+template <class M>
+concept names_a_model = requires(const M& m) { detail::model_base(m); };
+}  // namespace detail
+
+/// The parts of a model, as type lists. A model is an easy::model<...>, or a class derived from
+/// one that names it:
+///
+///   struct servo_loop : easy::model<...> {};
+///
+/// The named form is the one to prefer for large models: compiler messages, symbol names and the
+/// compiler's work on them then carry the short name instead of every instance and wire (for a
+/// model of 120 components the names of system's members are 41 kB each, and g++ mangles each
+/// name in time that grows with the square of its length; docs/build_time.md).
 template <class Model>
-struct model_traits;
+struct model_traits {
+  static_assert(detail::names_a_model<Model>,
+                "easy::model_traits: a model is an easy::model<...> or a class derived from one");
+};
+template <detail::names_a_model Model>
+struct model_traits<Model> : model_traits<decltype(detail::model_base(std::declval<const Model&>()))> {};
 template <class... E>
 struct model_traits<model<E...>> {
   static_assert((detail::is_model_entry<E>::value && ...),
