@@ -49,22 +49,32 @@ class oscillator {
   params p_;
 };
 
+/// "oK.y" and "oK.Port". (Namespace-scope variable templates: members of `network` below would
+/// be named with its whole index sequence, which made generating the model's names cost O(N^2):
+/// 926 M -> 2,152 M compiler instructions for 60 -> 120 components, against 755 M -> 1,508 M
+/// this way; a model written out by hand costs 152 M -> 306 M to read.)
+template <std::size_t K>
+inline constexpr auto output_name = easy::detail::concat<easy::indexed_name<"o", K>, ".y">();
+template <std::size_t K, easy::fixed_string Port>
+inline constexpr auto input_name = easy::detail::concat<easy::indexed_name<"o", K>, ".", Port>();
+
 template <std::size_t N, class Seq = std::make_index_sequence<N>>
 struct network;
 template <std::size_t N, std::size_t... I>
 struct network<N, std::index_sequence<I...>> {
-  template <std::size_t K>
-  static constexpr auto out = easy::detail::concat<easy::indexed_name<"o", K % N>, ".y">();
-  template <std::size_t K, easy::fixed_string Port>
-  static constexpr auto in = easy::detail::concat<easy::indexed_name<"o", K>, ".", Port>();
   using type = easy::model<easy::instance<easy::indexed_name<"o", I>, oscillator>...,
-                           easy::connect<out<I + N - 1>, in<I, "f1">>...,
-                           easy::connect<out<I + N - 2>, in<I, "f2">>...,
-                           easy::connect<out<I + N / 2>, in<I, "f3">>...>;
+                           easy::connect<output_name<(I + N - 1) % N>, input_name<I, "f1">>...,
+                           easy::connect<output_name<(I + N - 2) % N>, input_name<I, "f2">>...,
+                           easy::connect<output_name<(I + N / 2) % N>, input_name<I, "f3">>...>;
 };
 
 template <std::size_t N>
 using network_model = typename network<N>::type;
+
+/// The same model under a name of its own (a class derived from it): what a large model should
+/// be (easy/core/model.hpp); the compiler's messages and symbols then carry this short name.
+template <std::size_t N>
+struct named_network_model : network_model<N> {};
 
 /// The same network written by hand: one loop over the oscillators, parameters and the
 /// neighbour indices in arrays.
