@@ -54,15 +54,14 @@ sizes=${*:-0 10 30 60}
 # CPU seconds (user + system) rather than wall seconds: they grow less when other work shares
 # the machine.
 declare -A cpu peak
-compile() {  # $1 = N; prints "cpu-seconds peak-kB" or "instructions peak-kB"
+compile() {  # $1 = N; prints "cpu-seconds peak-kB", or "instructions 0"
   local args=($flags -DEASY_SIMULATE=$simulate -DEASY_NAMED_MODEL=$named -DEASY_NETWORK_SIZE=$1
               -c "$tmp/tu.cpp" -o "$tmp/tu.o")
   if [ "$measure" = instructions ]; then
     # The compiler proper, as the driver would run it.
     local cc1
     cc1=$($cxx "${args[@]}" -### 2>&1 | grep -m1 cc1plus | sed 's/"//g')
-    /usr/bin/time -f "%M" -o "$tmp/t" valgrind --tool=callgrind --callgrind-out-file=/dev/null \
-      $cc1 > "$tmp/cg" 2>&1
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null $cc1 > "$tmp/cg" 2>&1
     echo "$(sed -n 's/.*Collected : \([0-9]*\).*/\1/p' "$tmp/cg") 0"
   else
     /usr/bin/time -f "%U %S %M" -o "$tmp/t" $cxx "${args[@]}"

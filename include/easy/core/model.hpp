@@ -185,15 +185,13 @@ struct at<I, type_list<T...>> {
 template <std::size_t I, class List>
 using at_t = typename at<I, List>::type;
 
-}  // namespace detail
-
-namespace detail {
 /// The easy::model<...> a model is or derives from (declared only: for decltype).
 template <class... E>
 model<E...> model_base(const model<E...>&);
 
 template <class M>
 concept names_a_model = requires(const M& m) { detail::model_base(m); };
+
 }  // namespace detail
 
 /// The parts of a model, as type lists. A model is an easy::model<...>, or a class derived from
@@ -211,7 +209,8 @@ struct model_traits {
                 "easy::model_traits: a model is an easy::model<...> or a class derived from one");
 };
 template <detail::names_a_model Model>
-struct model_traits<Model> : model_traits<decltype(detail::model_base(std::declval<const Model&>()))> {};
+struct model_traits<Model>
+    : model_traits<decltype(detail::model_base(std::declval<const Model&>()))> {};
 template <class... E>
 struct model_traits<model<E...>> {
   static_assert((detail::is_model_entry<E>::value && ...),
