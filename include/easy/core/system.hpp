@@ -70,6 +70,47 @@ struct component_storage;
 template <std::size_t... I, class... C>
 struct component_storage<std::index_sequence<I...>, C...> : component_slot<I, C>... {};
 
+/// How many instances one out-of-line piece of a large model's construction and evaluation
+/// holds (see system::evaluate_raw). Models of at most this many instances are one piece: fully
+/// inlined, as a small model should be.
+#ifndef EASY_PIECE_SIZE
+#define EASY_PIECE_SIZE 32
+#endif
+inline constexpr std::size_t piece_size = EASY_PIECE_SIZE;
+static_assert(piece_size > 0, "EASY_PIECE_SIZE: at least one instance per piece");
+
+/// How many pieces n entries take.
+constexpr std::size_t piece_count(std::size_t n) { return (n + piece_size - 1) / piece_size; }
+/// How many of n entries piece p holds (0 past the last).
+constexpr std::size_t piece_length(std::size_t n, std::size_t p) {
+  return p * piece_size >= n ? 0 : std::min(n - p * piece_size, piece_size);
+}
+
+/// Consecutive slots of a large model's storage, constructed out of line: g++'s optimiser takes
+/// time growing with the square of a straight-line function's length (the SLP vectoriser's and
+/// dead-store elimination's pairwise checks of stores), and a model's construction is one store
+/// per parameter.
+template <class Seq, class... C>
+struct slot_piece;
+template <std::size_t... I, class... C>
+struct slot_piece<std::index_sequence<I...>, C...> : component_slot<I, C>... {
+  [[gnu::noinline]] slot_piece() {}
+};
+
+template <std::size_t Begin, class List, class Seq>
+struct piece_of;
+template <std::size_t Begin, class List, std::size_t... K>
+struct piece_of<Begin, List, std::index_sequence<K...>> {
+  using type = slot_piece<std::index_sequence<Begin + K...>, at_t<Begin + K, List>...>;
+};
+
+template <class List, class Pieces>
+struct pieced_storage;
+template <class... C, std::size_t... P>
+struct pieced_storage<type_list<C...>, std::index_sequence<P...>>
+    : piece_of<P * piece_size, type_list<C...>,
+               std::make_index_sequence<piece_length(sizeof...(C), P)>>::type... {};
+
 /// Component I of a storage, picked by deduction against its bases (no recursion; the function's
 /// name spells out one component, not the whole storage).
 template <std::size_t I, class C>
@@ -86,8 +127,10 @@ struct component_list;
 template <class... Inst, class T>
 struct component_list<type_list<Inst...>, T> {
   using list = type_list<typename Inst::template type<T>...>;
-  using storage = component_storage<std::index_sequence_for<Inst...>,
-                                    typename Inst::template type<T>...>;
+  using storage = std::conditional_t<
+      (sizeof...(Inst) <= piece_size),
+      component_storage<std::index_sequence_for<Inst...>, typename Inst::template type<T>...>,
+      pieced_storage<list, std::make_index_sequence<piece_count(sizeof...(Inst))>>>;
 };
 
 template <class Model>
@@ -121,6 +164,80 @@ EASY_ALWAYS_INLINE void call_derivatives(const C& component, const T* x, const T
     Ctx c(x, dx, y, u, t, run, frozen);
     if constexpr (!std::is_same_v<T, double>) EASY_AD_CLONE_BARRIER(c);
     component.derivatives(c);
+  }
+}
+
+/// One piece of a large model's evaluation: the output hooks (Outputs) or the derivative hooks
+/// of the instances Index..., in that order, each with its context Ctx.
+template <bool Outputs, class... Ctx, class Storage, class T, std::size_t... Index>
+EASY_ALWAYS_INLINE void evaluate_piece_inline(std::index_sequence<Index...>,
+                                              const Storage& storage, const T* EASY_RESTRICT x,
+                                              const T* EASY_RESTRICT u, T* EASY_RESTRICT dx,
+                                              T* EASY_RESTRICT y, double t,
+                                              const run_context* run, const bool* frozen) {
+  if constexpr (Outputs)
+    (call_outputs<Ctx>(get_component<Index>(storage), x, u, dx, y, t, run, frozen), ...);
+  else
+    (call_derivatives<Ctx>(get_component<Index>(storage), x, u, dx, y, t, run, frozen), ...);
+}
+
+/// The piece as a function of its own (never inlined into the caller), whose name spells out
+/// its instances only.
+template <bool Outputs, class... Ctx, class Storage, class T, std::size_t... Index>
+[[gnu::noinline]] void evaluate_piece(std::index_sequence<Index...> index, const Storage& storage,
+                                      const T* EASY_RESTRICT x, const T* EASY_RESTRICT u,
+                                      T* EASY_RESTRICT dx, T* EASY_RESTRICT y, double t,
+                                      const run_context* run, const bool* frozen) {
+  evaluate_piece_inline<Outputs, Ctx...>(index, storage, x, u, dx, y, t, run, frozen);
+}
+
+#if EASY_AD_CLONES
+/// The piece on a dual number, compiled for AVX2 and for the build's target like
+/// jacobian_evaluator's AD evaluation (easy/detail/target_clones.hpp), which calls it: an
+/// out-of-line piece is not inlined into that evaluation's AVX2 copy.
+template <bool Outputs, class... Ctx, class Storage, class T, std::size_t... Index>
+EASY_AD_TARGET_CLONES void evaluate_piece_clones(std::index_sequence<Index...> index,
+                                                 const Storage& storage,
+                                                 const T* EASY_RESTRICT x,
+                                                 const T* EASY_RESTRICT u, T* EASY_RESTRICT dx,
+                                                 T* EASY_RESTRICT y, double t,
+                                                 const run_context* run, const bool* frozen) {
+  evaluate_piece_inline<Outputs, Ctx...>(index, storage, x, u, dx, y, t, run, frozen);
+}
+#endif
+
+/// The instances [P * piece_size, P * piece_size + Length) of a large system's output schedule
+/// (Outputs) or of its instances, in that order, and their contexts.
+template <class System, bool Outputs, std::size_t P, std::size_t Length,
+          class Seq = std::make_index_sequence<Length>>
+struct system_piece;
+template <class System, bool Outputs, std::size_t P, std::size_t Length, std::size_t... K>
+struct system_piece<System, Outputs, P, Length, std::index_sequence<K...>> {
+  using index = std::index_sequence<(
+      Outputs ? plan_of<typename System::model_type>::value.schedule[P * piece_size + K]
+              : P * piece_size + K)...>;
+  using contexts = type_list<typename System::template context_for<(
+      Outputs ? plan_of<typename System::model_type>::value.schedule[P * piece_size + K]
+              : P * piece_size + K)>...>;
+};
+
+/// A piece's call (none for an empty piece, or for derivatives of instances without states):
+/// on a dual number under AVX2 clones the cloned piece, else the plain one.
+template <bool Outputs, class... Ctx, class Storage, class T, std::size_t... Index>
+EASY_ALWAYS_INLINE void call_piece(type_list<Ctx...>, std::index_sequence<Index...> index,
+                                   const Storage& storage, const T* x, const T* u, T* dx, T* y,
+                                   double t, const run_context* run, const bool* frozen) {
+  constexpr std::size_t states =
+      (component_traits<std::remove_cvref_t<decltype(get_component<Index>(storage))>>::n_states +
+       ... + 0);
+  if constexpr (sizeof...(Index) == 0 || (!Outputs && states == 0)) {
+    return;
+#if EASY_AD_CLONES
+  } else if constexpr (!std::is_same_v<T, double>) {
+    evaluate_piece_clones<Outputs, Ctx...>(index, storage, x, u, dx, y, t, run, frozen);
+#endif
+  } else {
+    evaluate_piece<Outputs, Ctx...>(index, storage, x, u, dx, y, t, run, frozen);
   }
 }
 
@@ -367,17 +484,40 @@ class system {
   EASY_ALWAYS_INLINE void evaluate_raw(const T* EASY_RESTRICT x, const T* EASY_RESTRICT u, T* EASY_RESTRICT dx,
                     T* EASY_RESTRICT y, double t) const {
     if constexpr (well_formed) {
-      [&]<std::size_t... G>(std::index_sequence<G...>) EASY_LAMBDA_ALWAYS_INLINE {
-        (detail::call_outputs<context_for<plan.schedule[G]>>(
-             detail::get_component<plan.schedule[G]>(components_), x, u, dx, y, t, &run_,
-             frozen_.data()),
-         ...);
-      }(std::make_index_sequence<plan.n_groups>{});
-      [&]<std::size_t... I>(std::index_sequence<I...>) EASY_LAMBDA_ALWAYS_INLINE {
-        (detail::call_derivatives<context_for<I>>(detail::get_component<I>(components_), x, u, dx,
-                                                  y, t, &run_, frozen_.data()),
-         ...);
-      }(std::make_index_sequence<n_instances>{});
+      if constexpr (n_instances > detail::piece_size) {
+        // A large model: out-of-line pieces of piece_size instances each, in the same order
+        // (g++'s optimiser spends time growing with the square of a function's length on one
+        // long straight-line body; docs/build_time.md). One lambda: each instantiation's name
+        // spells out the model when the model is an alias.
+        [&]<std::size_t... P>(std::index_sequence<P...>) EASY_LAMBDA_ALWAYS_INLINE {
+          (detail::call_piece<true>(
+               typename detail::system_piece<system, true, P,
+                                             detail::piece_length(plan.n_groups, P)>::contexts{},
+               typename detail::system_piece<system, true, P,
+                                             detail::piece_length(plan.n_groups, P)>::index{},
+               components_, x, u, dx, y, t, &run_, frozen_.data()),
+           ...);
+          (detail::call_piece<false>(
+               typename detail::system_piece<system, false, P,
+                                             detail::piece_length(n_instances, P)>::contexts{},
+               typename detail::system_piece<system, false, P,
+                                             detail::piece_length(n_instances, P)>::index{},
+               components_, x, u, dx, y, t, &run_, frozen_.data()),
+           ...);
+        }(std::make_index_sequence<detail::piece_count(n_instances)>{});
+      } else {
+        [&]<std::size_t... G>(std::index_sequence<G...>) EASY_LAMBDA_ALWAYS_INLINE {
+          (detail::call_outputs<context_for<plan.schedule[G]>>(
+               detail::get_component<plan.schedule[G]>(components_), x, u, dx, y, t, &run_,
+               frozen_.data()),
+           ...);
+        }(std::make_index_sequence<plan.n_groups>{});
+        [&]<std::size_t... I>(std::index_sequence<I...>) EASY_LAMBDA_ALWAYS_INLINE {
+          (detail::call_derivatives<context_for<I>>(detail::get_component<I>(components_), x, u,
+                                                    dx, y, t, &run_, frozen_.data()),
+           ...);
+        }(std::make_index_sequence<n_instances>{});
+      }
       if (any_frozen_) {
         for (std::size_t k = 0; k < n_states; ++k)
           if (frozen_[k]) dx[k] = T(0);
