@@ -208,6 +208,13 @@ EASY_AD_TARGET_CLONES void evaluate_piece_clones(std::index_sequence<Index...> i
 
 /// The instances [P * piece_size, P * piece_size + Length) of a large system's output schedule
 /// (Outputs) or of its instances, in that order, and their contexts.
+template <class System, class Index>
+struct contexts_of;
+template <class System, std::size_t... I>
+struct contexts_of<System, std::index_sequence<I...>> {
+  using type = type_list<typename System::template context_for<I>...>;
+};
+
 template <class System, bool Outputs, std::size_t P, std::size_t Length,
           class Seq = std::make_index_sequence<Length>>
 struct system_piece;
@@ -216,9 +223,7 @@ struct system_piece<System, Outputs, P, Length, std::index_sequence<K...>> {
   using index = std::index_sequence<(
       Outputs ? plan_of<typename System::model_type>::value.schedule[P * piece_size + K]
               : P * piece_size + K)...>;
-  using contexts = type_list<typename System::template context_for<(
-      Outputs ? plan_of<typename System::model_type>::value.schedule[P * piece_size + K]
-              : P * piece_size + K)>...>;
+  using contexts = typename contexts_of<System, index>::type;
 };
 
 /// A piece's call (none for an empty piece, or for derivatives of instances without states):
@@ -506,17 +511,16 @@ class system {
            ...);
         }(std::make_index_sequence<detail::piece_count(n_instances)>{});
       } else {
-        [&]<std::size_t... G>(std::index_sequence<G...>) EASY_LAMBDA_ALWAYS_INLINE {
-          (detail::call_outputs<context_for<plan.schedule[G]>>(
-               detail::get_component<plan.schedule[G]>(components_), x, u, dx, y, t, &run_,
-               frozen_.data()),
-           ...);
-        }(std::make_index_sequence<plan.n_groups>{});
-        [&]<std::size_t... I>(std::index_sequence<I...>) EASY_LAMBDA_ALWAYS_INLINE {
-          (detail::call_derivatives<context_for<I>>(detail::get_component<I>(components_), x, u,
-                                                    dx, y, t, &run_, frozen_.data()),
-           ...);
-        }(std::make_index_sequence<n_instances>{});
+        // One piece, inlined here.
+        [&]<std::size_t... G, std::size_t... I>(std::index_sequence<G...>,
+                                                std::index_sequence<I...>)
+            EASY_LAMBDA_ALWAYS_INLINE {
+          detail::evaluate_piece_inline<true, context_for<plan.schedule[G]>...>(
+              std::index_sequence<plan.schedule[G]...>{}, components_, x, u, dx, y, t, &run_,
+              frozen_.data());
+          detail::evaluate_piece_inline<false, context_for<I>...>(
+              std::index_sequence<I...>{}, components_, x, u, dx, y, t, &run_, frozen_.data());
+        }(std::make_index_sequence<plan.n_groups>{}, std::make_index_sequence<n_instances>{});
       }
       if (any_frozen_) {
         for (std::size_t k = 0; k < n_states; ++k)
