@@ -17,6 +17,9 @@
 //            pitch limits
 //   brake_cmd (a ramp 0 -> 1 after touchdown) -> the brake schedule's state events, whose handler
 //            raises tk.friction in steps (landing_setup.hpp, run_landing)
+//   va.vt, pla_cmd.y -> speed_hold (MC) -> pla_lim (SA, 0 .. 100 deg) -> eng.pla: the
+//            autothrottle of the approach and the flare, PLA = pla_cmd + K_V (V_ref - V); from
+//            touchdown on its gain is zero and pla_cmd (idle) passes (landing_setup.hpp)
 //   rb.xd -> pos (runway position, an integrator) -> tk.x;  tk.ground is the runway (TERRA)
 //   pos.fo, pos_y.fo (lateral position), rb.xd, rb.yd, rb attitude -> gear (AS arresting gear:
 //            body-axis hook load about the c.g. at the hook point). Arrestment off is the
@@ -60,6 +63,7 @@ using landing_model = easy::model<
     easy::instance<"gear", easy::arresting_gear>,
     easy::instance<"pt_abs", easy::multiply_add>, easy::instance<"flare", easy::weighted_sum>,
     easy::instance<"pit_sum", easy::weighted_sum>, easy::instance<"pit_lim", easy::saturation>, easy::instance<"brake_cmd", easy::signal_source>,
+    easy::instance<"speed_hold", easy::weighted_sum>, easy::instance<"pla_lim", easy::saturation>,
     easy::external<"de_trim", "deg">,
     easy::external<"course", "deg">, easy::external<"course_band", "deg", 2.0>,
     easy::external<"p_amb", "psia", 14.696>, easy::external<"t_amb", "degR", 518.67>,
@@ -97,7 +101,9 @@ using landing_model = easy::model<
     easy::connect<"ol.ty", "rb.ty">, easy::connect<"dl.vdot", "rb.vdot">,
     easy::connect<"dl.tx", "rb.tx">, easy::connect<"dl.tz", "rb.tz">,
     // engine
-    easy::connect<"pla_cmd.y", "eng.pla">, easy::connect<"va.mach", "eng.mach">,
+    easy::connect<"va.vt", "speed_hold.fin">, easy::connect<"pla_cmd.y", "speed_hold.fio">,
+    easy::connect<"speed_hold.fo", "pla_lim.fin">, easy::connect<"pla_lim.fo", "eng.pla">,
+    easy::connect<"va.mach", "eng.mach">,
     easy::connect<"p_amb", "eng.p_amb">, easy::connect<"t_amb", "eng.t_amb">,
     // autopilots
     easy::connect<"rb.pit", "ap.pit">, easy::connect<"rb.pitd", "ap.pitd">,

@@ -4,13 +4,17 @@
 // the run's defaults are data/jindivik_acls.json (every number with its source or its method).
 //
 // Phases (each change a state event of the one stiff run):
-//   approach   trimmed on the glide slope (sink rate, airspeed), autopilots holding pitch and course
+//   approach   trimmed on the glide slope (sink rate, airspeed), autopilots holding pitch and course,
+//              the autothrottle the approach speed (PLA = trim PLA + speed_hold_gain (V_ref - V),
+//              V the airspeed: a headwind that shears off near the ground takes airspeed, and
+//              power gives it back)
 //   flare      rb.h falls through flare_height: the pitch reference follows the sink-rate law
 //              (flare_law: a sink command that falls linearly with height to touchdown_sink_ratio
-//              times the approach sink at the touchdown height); the power lever holds its trim
+//              times the approach sink at the touchdown height); the autothrottle holds the speed
 //   touchdown  the first trunk contact: tk.a_fp (footprint area) rises through 1e-4 ft²; the
 //              pitch reference ramps to ground_pitch over derotation_time, the power lever goes
-//              to idle_pla (the idle engine still bleeds air for the cushion)
+//              to idle_pla and the autothrottle's gain to zero (the idle engine still bleeds air
+//              for the cushion)
 //   slide-out  on the cushion, runway friction at the footprints; brake_delay after touchdown
 //              the brakes raise the footprint friction from the trunk's rolling value to
 //              brake_friction over brake_ramp_time ("brake" state events on brake_cmd.y)
@@ -72,6 +76,7 @@ struct run_options {
   double ground_pitch = 0;      ///< pitch reference on the cushion after touchdown [deg]
   double derotation_time = 2;   ///< ramp of the pitch reference to ground_pitch [s] (> 0)
   double idle_pla = 0;          ///< power lever from touchdown on [deg] (0 .. 100)
+  double speed_hold_gain = 4;   ///< autothrottle gain K_V to touchdown [deg of PLA per ft/s] (0: off .. 20)
   double brake_friction = 1;    ///< footprint friction coefficient with the brakes on [-] (0 .. 2)
   double brake_delay = 2;       ///< brakes start this long after touchdown [s] (>= 0)
   double brake_ramp_time = 2;   ///< brakes reach brake_friction over this ramp [s] (> 0)
@@ -161,6 +166,7 @@ inline const std::vector<run_field>& run_fields() {
                                         {"brake_ramp_time", "s", &run_options::brake_ramp_time},
                                         {"cl_max", "-", &run_options::cl_max},
                                         {"idle_pla", "deg", &run_options::idle_pla},
+                                        {"speed_hold_gain", "deg/(ft/s)", &run_options::speed_hold_gain},
                                         {"stop_speed", "ft/s", &run_options::stop_speed},
                                         {"t_max", "s", &run_options::t_max}};
   return f;
@@ -279,6 +285,8 @@ inline void validate(const run_options& o) {
   need(o.brake_delay >= 0, "brake_delay", o.brake_delay, "must be at least 0 s");
   need(o.brake_ramp_time > 0, "brake_ramp_time", o.brake_ramp_time, "must be positive");
   need(o.idle_pla >= 0 && o.idle_pla <= 100, "idle_pla", o.idle_pla, "must be in [0, 100] deg");
+  need(o.speed_hold_gain >= 0 && o.speed_hold_gain <= 20, "speed_hold_gain", o.speed_hold_gain,
+       "must be in [0, 20] deg of PLA per ft/s");
   need(o.stop_speed > 0, "stop_speed", o.stop_speed, "must be positive");
   need(o.t_max > 0, "t_max", o.t_max, "must be positive");
 }
@@ -470,6 +478,15 @@ void pass_pitch_command(System& sys) {
   sys.template set_params<"pit_sum">({.c1 = 1, .c2 = 1, .c3 = 0, .c4 = 0});
   sys.template set_params<"pit_lim">({.c1 = 1, .c2 = 0, .c3 = 90, .c4 = 1, .c5 = 0, .c6 = -90});
 }
+
+/// The autothrottle: PLA = pla_cmd.y + gain (v_ref - va.vt), held by pla_lim to the lever's
+/// travel, 0 .. 100 deg (gain [deg per ft/s], v_ref the airspeed to hold [ft/s]; gain 0: pla_cmd.y
+/// passes).
+template <class System>
+void hold_speed(System& sys, double gain, double v_ref) {
+  sys.template set_params<"speed_hold">({.c1 = -gain, .c2 = 1, .c3 = 0, .c4 = gain * v_ref});
+  sys.template set_params<"pla_lim">({.c1 = 1, .c2 = 0, .c3 = 100, .c4 = 1, .c5 = 0, .c6 = 0});
+}
 }  // namespace detail
 
 /// Every parameter of the landing model from the data and the options.
@@ -506,6 +523,7 @@ inline void configure(landing_system& sys, const landing_data& d, const run_opti
   sys.set_params<"pos">({.gain = 1, .upper = 1e9, .lower = -1e9, .limit_gain = 0});
   sys.set_params<"pos_y">({.gain = 1, .upper = 1e9, .lower = -1e9, .limit_gain = 0});
   detail::pass_pitch_command(sys);
+  detail::hold_speed(sys, o.speed_hold_gain, o.approach_speed);
   sys.set_params<"brake_cmd">({easy::time_function::constant(0)});  // run_landing ramps it after touchdown
   // the arresting gear's hardware comes with "parameters" (gear.*); its pendant is placed by
   // run_landing once the approach is trimmed (off: beyond the runway)
@@ -530,6 +548,7 @@ inline auto trim_approach_once(landing_system& sys, const landing_data& d, const
   sys.set_params<"pit_cmd">({easy::time_function::constant(fp.pit)});
   pass_pitch_command(sys);
   sys.set_params<"pla_cmd">({easy::time_function::constant(fp.pla)});
+  hold_speed(sys, 0.0, o.approach_speed);  // the trim flies the airframe trim's power (trim_approach then closes the autothrottle)
   sys.set_initial("rb.u", fp.u);
   sys.set_initial("rb.w", fp.w);
   sys.set_initial("rb.pit", fp.pit);
@@ -694,7 +713,7 @@ inline void check_envelope(const landing_data& d, const run_options& o) {
 /// are near the steady state of the data file's approach ("run" of jindivik_acls.json) but not
 /// of every dispersed one (landing_dispersion: 13 of 40 failed from them). When they do not
 /// converge, the trim continues from the data file's approach: weight, approach speed, sink rate,
-/// headwind and the trunk's tk.cd_jet move from its values to the requested ones in steps (4 at first, halved where
+/// headwind, the trunk's tk.cd_jet and its weight-scaled relief valves move from its values to the requested ones in steps (4 at first, halved where
 /// one does not converge, at most 64), each trim starting from the previous steady state.
 /// Throws easy::trim_error naming the approach and how far the continuation came if it stalls.
 inline jindivik::flight_point trim_approach(landing_system& sys, const landing_data& d, const run_options& o) {
@@ -720,14 +739,25 @@ inline jindivik::flight_point trim_approach(landing_system& sys, const landing_d
       m.wind = n.wind + s * (o.wind - n.wind);
       return s >= 1 ? o : m;
     };
-    // the trunk's jet discharge coefficient too (landing_dispersion disperses it): the fixed
-    // guesses did not converge at the data file's approach with a dispersed one
+    // the trunk's jet discharge coefficient (landing_dispersion disperses it) and its relief
+    // valves (set for the landing weight, trunk_params) too: the continuation starts from the data
+    // file's trunk, whose approach converges from the fixed guesses
     const double cd_jet = sys.parameter("tk.cd_jet"), cd_jet_data = detail::number(d.acls, "trunk", "cd_jet", "-");
-    auto set_cd_jet = [&](double s) {
-      sys.set_parameter("tk.cd_jet", s >= 1 ? cd_jet : cd_jet_data + s * (cd_jet - cd_jet_data));
+    const auto trunk = sys.params<"tk">();
+    auto set_trunk = [&](double s) {
+      auto p = trunk;
+      if (s < 1) {
+        const auto q = trunk_params(d.acls, at(s).weight / n.weight);
+        p.relief_pressure = q.relief_pressure;
+        p.relief_area = q.relief_area;
+        p.cushion_relief_pressure = q.cushion_relief_pressure;
+        p.cushion_relief_area = q.cushion_relief_area;
+        p.cd_jet = cd_jet_data + s * (cd_jet - cd_jet_data);
+      }
+      sys.set_params<"tk">(p);
     };
     sys.set_initial_state(start);
-    set_cd_jet(0);
+    set_trunk(0);
     auto last = detail::trim_approach_once(sys, d, at(0), 100, fp);
     detail::require_trimmed(last, "at the data file's " + detail::approach_text(at(0)) +
                                       " (the continuation's start)");
@@ -735,7 +765,7 @@ inline jindivik::flight_point trim_approach(landing_system& sys, const landing_d
     while (done < 1) {
       const double next = std::min(1.0, done + step);
       last.apply(sys);
-      set_cd_jet(next);
+      set_trunk(next);
       r = detail::trim_approach_once(sys, d, at(next), 100, fp);
       if (r.converged) {
         done = next;
@@ -750,6 +780,9 @@ inline jindivik::flight_point trim_approach(landing_system& sys, const landing_d
   }
   detail::require_trimmed(r, "at " + detail::approach_text(o));
   r.apply(sys);
+  // the autothrottle holds the trimmed airspeed: at it, its output is the trim's power lever, so
+  // the approach stays the steady state just found
+  detail::hold_speed(sys, o.speed_hold_gain, sys.value("va.vt", sys.initial_state(), 0));
   jindivik::set_turbulence(sys, o.turbulence > 0 ? 1 : 0);
   return fp;
 }
@@ -952,6 +985,7 @@ inline landing_run run_landing(landing_system& sys, const landing_data& d, const
                                                           {pit_ref, o.ground_pitch, o.ground_pitch})});
       detail::pass_pitch_command(s);
       s.set_params<"pla_cmd">({easy::time_function::constant(o.idle_pla)});
+      detail::hold_speed(s, 0.0, o.approach_speed);
       const double t_on = e.time + o.brake_delay;
       s.set_params<"brake_cmd">(
           {easy::time_function::table({t_on, t_on + o.brake_ramp_time, t_on + 1e4}, {0.0, 1.0, 1.0})});

@@ -52,7 +52,8 @@ struct landing_summary {
   double slide_out_distance = NAN;  ///< ft, touchdown to stop
   double stopping_distance = NAN;   ///< ft, from the 50 ft c.g. height to stop
   double pitch_min = NAN, pitch_max = NAN, roll_max = NAN;  ///< deg, over the run
-  double roll_past_limit = 0;  ///< how far |roll| went beyond the roll limit [deg] (0: within)
+  double roll_landing = NAN;   ///< largest |roll| from the flare on (the whole run without a flare) [deg]
+  double roll_past_limit = 0;  ///< how far roll_landing went beyond the roll limit [deg] (0: within)
   // arrestment (NAN when off or not engaged)
   double pendant_x = NAN;        ///< runway station of the pendant [ft] (x = 0 at the start)
   double t_engage = NAN;         ///< hook engages the pendant [s]
@@ -153,7 +154,14 @@ inline landing_summary summarize(const easy::time_history& h, const std::vector<
     s.pitch_max = *std::max_element(pit.begin(), pit.end());
     s.roll_max = 0;
     for (double r : rol) s.roll_max = std::max(s.roll_max, std::abs(r));
-    s.roll_past_limit = std::max(0.0, s.roll_max - L.roll);
+    // The roll limit is the wing tips' and the trunk edge's clearance over the runway: it holds
+    // from the flare on (no flare: from touchdown; neither: the whole run). The approach's bank
+    // in turbulence, hundreds of feet up, is the roll autopilot's, reported in roll_max.
+    const double t_from = !std::isnan(s.t_flare) ? s.t_flare : !std::isnan(s.t_touchdown) ? s.t_touchdown : t.front();
+    s.roll_landing = 0;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k] >= t_from) s.roll_landing = std::max(s.roll_landing, std::abs(rol[k]));
+    s.roll_past_limit = std::max(0.0, s.roll_landing - L.roll);
   }
   // no landing
   auto fail = [&](bool bad, const std::string& why) { if (bad) s.failures.push_back(why); };
@@ -179,7 +187,8 @@ inline landing_summary summarize(const easy::time_history& h, const std::vector<
            format_number(L.pitch_min) + ", " + format_number(L.pitch_max) + "] deg");
   over(s.bottoming > 0, "the trunk bottomed: the hard structure took up to " + detail::or_none("%.0f", s.bottoming) +
                             " lb (tk.f_bottom)");
-  over(s.roll_past_limit > 0, "roll attitude " + or_none("%.2f", s.roll_max) + " > " + format_number(L.roll) + " deg");
+  over(s.roll_past_limit > 0, "roll attitude " + or_none("%.2f", s.roll_landing) + " > " + format_number(L.roll) +
+                                  " deg (from the flare on)");
   over(arrestment && std::isnan(s.t_engage), "arrestment on, but the hook did not reach the pendant");
   over(s.t_engage < s.t_touchdown, "the hook engaged the pendant before touchdown (in the air)");
   return s;
@@ -210,7 +219,8 @@ inline std::string summary_text(const landing_summary& s, bool arrestment, doubl
        or_none("%.1f s", s.t_stop - s.t_touchdown) + "; stopping distance from 50 ft " +
        or_none("%.0f ft", s.stopping_distance));
   line("attitude over run   pitch " + or_none("%.2f", s.pitch_min) + " .. " + or_none("%.2f deg", s.pitch_max) +
-       ", |roll| <= " + or_none("%.2f deg", s.roll_max));
+       ", |roll| <= " + or_none("%.2f deg", s.roll_max) + " (from the flare on " + or_none("%.2f deg", s.roll_landing) +
+       ")");
   if (arrestment) {
     line("arrestment          pendant at runway x " + or_none("%.0f ft", s.pendant_x) + " (" +
          or_none("%.0f ft", pendant_distance) + " beyond the threshold)");

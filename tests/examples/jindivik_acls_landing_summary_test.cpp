@@ -32,8 +32,9 @@ struct recording {
 };
 
 /// The synthetic landing to t_end (t_stop: the run's terminal stop event), with `bump(t)` [ft] added to the height after touchdown and
-/// `roll` [deg] throughout; tk.f_bottom recorded when `bottom` > 0 (its peak [lb]).
-recording landing(double t_end, double bump = 0, double roll = 0, double bottom = 0) {
+/// `roll` [deg] throughout and `approach_roll` [deg] more before the flare (15 s); tk.f_bottom recorded when
+/// `bottom` > 0 (its peak [lb]).
+recording landing(double t_end, double bump = 0, double roll = 0, double bottom = 0, double approach_roll = 0) {
   std::vector<std::string> names{"rb.h", "pos.fo", "rb.xd", "rb.zd", "va.vt", "rb.pit", "rb.rol", "ol.wdot", "tk.pt",
                                  "tk.pc"};
   if (bottom > 0) names.emplace_back("tk.f_bottom");
@@ -42,7 +43,7 @@ recording landing(double t_end, double bump = 0, double roll = 0, double bottom 
     const double t = k * 0.01;
     const double up = t > t_td ? bump * std::sin(3.14159265358979 * std::min(1.0, (t - t_td) / 2)) : 0;
     std::vector<double> row{height(t) + up, station(t), speed(t), t < t_td ? 3.0 : 0.0, speed(t) + 20, 3 - 0.1 * t,
-                            roll,          -load_factor(t) * g0, 100 + 200 * (load_factor(t) - 1) / 1.5,
+                            roll + (t < 15 ? approach_roll : 0), -load_factor(t) * g0, 100 + 200 * (load_factor(t) - 1) / 1.5,
                             50};
     if (bottom > 0) row.push_back(bottom * std::max(0.0, 1 - std::abs(t - 20.5)));
     r.h.append(t, row);
@@ -90,9 +91,28 @@ TEST(LandingSummary, ALimitExceededExitsTwo) {
   ASSERT_EQ(s.exceedances.size(), 3u);
   EXPECT_EQ(s.exceedances[0], "load factor 2.50 > 2 g");
   EXPECT_EQ(s.exceedances[1], "pitch attitude -0.98 .. 3.00 deg outside [0, 10] deg");
-  EXPECT_EQ(s.exceedances[2], "roll attitude 12.00 > 10 deg");
+  EXPECT_EQ(s.exceedances[2], "roll attitude 12.00 > 10 deg (from the flare on)");
   EXPECT_NEAR(s.roll_past_limit, 2, 1e-12);
   EXPECT_EQ(static_cast<int>(landing::landing_outcome(s)), 2);
+}
+
+TEST(LandingSummary, TheRollLimitHoldsFromTheFlareOn) {
+  // 15 deg of bank in the approach (before the flare at 15 s), 4 deg after: within the 10 deg limit
+  const auto r = landing(t_stop, 0, 4, 0, 11);
+  const auto s = landing::summarize(r.h, r.events, wide, false, NAN);
+  EXPECT_TRUE(s.exceedances.empty());
+  EXPECT_DOUBLE_EQ(s.roll_max, 15);
+  EXPECT_DOUBLE_EQ(s.roll_landing, 4);
+  EXPECT_EQ(static_cast<int>(landing::landing_outcome(s)), 0);
+  const auto text = landing::summary_text(s, false, 3197, 1500);
+  EXPECT_NE(text.find("|roll| <= 15.00 deg (from the flare on 4.00 deg)"), std::string::npos) << text;
+  // without a flare event it holds from touchdown; without any event, over the whole run
+  auto no_flare = r;
+  no_flare.events.erase(no_flare.events.begin());
+  EXPECT_DOUBLE_EQ(landing::summarize(no_flare.h, no_flare.events, wide, false, NAN).roll_landing, 4);
+  const auto u = landing::summarize(r.h, {}, wide, false, NAN);
+  EXPECT_DOUBLE_EQ(u.roll_landing, 15);
+  EXPECT_NEAR(u.roll_past_limit, 5, 1e-12);
 }
 
 TEST(LandingSummary, ABounceBeyondFiveFeetIsAnUpset) {
