@@ -4,7 +4,9 @@
 // the run's defaults are data/jindivik_acls.json (every number with its source or its method).
 //
 // Phases (each change a state event of the one stiff run):
-//   approach   trimmed on the glide slope (sink rate, airspeed), autopilots holding pitch and course,
+//   approach   trimmed on the glide slope (sink rate, airspeed), autopilots holding pitch and wings
+//              level (course_band 180 deg: no bank-to-turn course commands; heading by AR's
+//              yaw-rate integrals),
 //              the autothrottle the approach speed (PLA = trim PLA + speed_hold_gain (V_ref - V),
 //              V the airspeed: a headwind that shears off near the ground takes airspeed, and
 //              power gives it back)
@@ -524,6 +526,12 @@ inline void configure(landing_system& sys, const landing_data& d, const run_opti
   sys.set_params<"pos_y">({.gain = 1, .upper = 1e9, .lower = -1e9, .limit_gain = 0});
   detail::pass_pitch_command(sys);
   detail::hold_speed(sys, o.speed_hold_gain, o.approach_speed);
+  // The final approach flies wings level: AR's ground-commanded course control banks to its 30 deg
+  // reference for any course error beyond course_band (2 deg in flight), and in light turbulence
+  // (W20 = 15 kt) those turn commands rolled the approach to 9-17 deg and 2-14 deg from the flare
+  // on (against the 8 deg tip-clearance limit). With the band at 180 deg the command is always
+  // "straight": the reference stays 0 and the heading is held by AR's yaw-rate integral terms.
+  sys.set_input("course_band", 180.0);
   sys.set_params<"brake_cmd">({easy::time_function::constant(0)});  // run_landing ramps it after touchdown
   // the arresting gear's hardware comes with "parameters" (gear.*); its pendant is placed by
   // run_landing once the approach is trimmed (off: beyond the runway)
