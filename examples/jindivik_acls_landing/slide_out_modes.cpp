@@ -7,11 +7,12 @@
 // Not part of the default build (EXCLUDE_FROM_ALL):
 //   cmake --build build -j1 --target jindivik_slide_out_modes
 //   ./build/examples/jindivik_acls_landing/jindivik_slide_out_modes tend=40 tk.film_gap=0.002
-#include <cstdlib>
+#include <stdexcept>
 #include <ctime>
 #include <cstdio>
 #include <iostream>
 #include "easy/analysis/modal.hpp"
+#include "easy/io/number_text.hpp"
 #include "landing_setup.hpp"
 int main(int argc, char** argv) {
   auto d = landing::read_data(JINDIVIK_DATA, JINDIVIK_ACLS_DATA);
@@ -19,11 +20,28 @@ int main(int argc, char** argv) {
   double damp = 0, tend = 40; int method = 1;
   std::vector<std::pair<std::string, double>> sets;
   for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i]; auto e = a.find('=');
-    std::string n = a.substr(0, e); double v = std::atof(a.c_str() + e + 1);
-    if (n == "damp") damp = v; else if (n == "tend") tend = v; else if (n == "method") method = int(v);
-    else if (n == "sink") o.sink_rate = v; else if (n == "ah") o.approach_height = v;
-    else sets.push_back({n, v});
+    const std::string a = argv[i];
+    const auto e = a.find('=');
+    if (e == std::string::npos || e == 0) {
+      std::fprintf(stderr, "jindivik_slide_out_modes: argument '%s' is not name=value\n", argv[i]);
+      return 1;
+    }
+    const std::string n = a.substr(0, e), text = a.substr(e + 1);
+    try {
+      if (n == "method") {
+        method = easy::parse_integer<int>(text, "argument method", 0, 1);
+        continue;
+      }
+      const double v = easy::parse_decimal(text, "argument " + n);
+      if (n == "damp") damp = v;
+      else if (n == "tend") tend = v;
+      else if (n == "sink") o.sink_rate = v;
+      else if (n == "ah") o.approach_height = v;
+      else sets.push_back({n, v});  // a model parameter: set_parameter refuses an unknown name
+    } catch (const std::invalid_argument& x) {
+      std::fprintf(stderr, "jindivik_slide_out_modes: %s\n", x.what());
+      return 1;
+    }
   }
   o.t_max = tend;
   landing::landing_system sys;

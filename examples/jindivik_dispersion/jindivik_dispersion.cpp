@@ -14,6 +14,7 @@
 
 #include "dispersion_campaign.hpp"
 #include "easy/analysis/monte_carlo.hpp"
+#include "easy/io/number_text.hpp"
 #ifdef JINDIVIK_DISPERSION_MPI
 #include "easy/analysis/monte_carlo_mpi.hpp"
 #endif
@@ -26,8 +27,9 @@ int main(int argc, char** argv) try {
   const bool root = true;
 #endif
   namespace jd = jindivik_dispersion;
-  const std::size_t runs = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 1000;
-  const auto threads = static_cast<unsigned>(argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 0);
+  // whole numbers only ("1e3", "-1", "10x" refused: easy::parse_integer); 0 threads: one per core
+  const std::size_t runs = argc > 1 ? easy::parse_integer<std::size_t>(argv[1], "argument runs", 1) : 1000;
+  const unsigned threads = argc > 2 ? easy::parse_integer<unsigned>(argv[2], "argument threads", 0, 1024) : 0;
   const auto proto = jd::prototype(JINDIVIK_DATA);
   auto spec = jd::spec(runs, threads);
   if (!root) spec.progress = {};

@@ -1,6 +1,6 @@
 // json_keys: unknown keys of a data file are errors naming the file, the key and the nearest
-// known key; the edit distance against hand-counted cases; a section reader's known keys are
-// the ones it read; entries' values, units and whole numbers.
+// known key (the edit distance itself: tests/core/nearest_name_test.cpp); a section reader's
+// known keys are the ones it read; entries' values, units and whole numbers.
 #include "easy/io/json_keys.hpp"
 
 #include <gtest/gtest.h>
@@ -17,25 +17,6 @@ using nlohmann::json;
 template <class F>
 std::string error_of(F&& f) {
   return easy_test::error_message<easy::data_error>(f);
-}
-
-TEST(JsonKeys, EditDistanceCountsEditsAndSwaps) {
-  EXPECT_EQ(easy::edit_distance("", ""), 0u);
-  EXPECT_EQ(easy::edit_distance("abc", ""), 3u);
-  EXPECT_EQ(easy::edit_distance("sink_rat", "sink_rate"), 1u);   // one deletion
-  EXPECT_EQ(easy::edit_distance("film_gapp", "film_gap"), 1u);   // one insertion
-  EXPECT_EQ(easy::edit_distance("wiegth", "weight"), 2u);        // two swaps of neighbours
-  EXPECT_EQ(easy::edit_distance("wieght", "weight"), 1u);        // one swap of neighbours
-  EXPECT_EQ(easy::edit_distance("kitten", "sitting"), 3u);       // the textbook case
-  EXPECT_EQ(easy::edit_distance("roll", "pitch_min"), 9u);       // nothing in common: the longer length
-}
-
-TEST(JsonKeys, NearestNameOnlyWhenPlausible) {
-  const std::vector<std::string> known{"sink_rate", "seed", "weight", "wind"};
-  EXPECT_EQ(easy::nearest_name("sink_rat", known), "sink_rate");
-  EXPECT_EQ(easy::nearest_name("wieght", known), "weight");
-  EXPECT_EQ(easy::nearest_name("sede", known), "seed");
-  EXPECT_EQ(easy::nearest_name("turbulence", known), "");  // nothing near: no guess
 }
 
 TEST(JsonKeys, UnknownKeyNamesFileKeyAndSuggestion) {

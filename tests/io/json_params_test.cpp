@@ -67,7 +67,9 @@ TEST(JsonParams, ErrorsNameTheOffendingKey) {
   std::string e = error_of(json::parse(R"({"mass": {"value": 45, "unit": "kg", "apply_to": ["ol.mass"]}})"));
   EXPECT_TRUE(has(e, "parameters.mass") && has(e, "\"kg\"") && has(e, "\"slug\"")) << e;
   e = error_of(json::parse(R"({"ol.cm_alfa": -0.4})"));
-  EXPECT_TRUE(has(e, "parameters.ol.cm_alfa")) << e;
+  EXPECT_TRUE(has(e, "parameters.ol.cm_alfa") && has(e, "(did you mean 'ol.cm_alpha'?)")) << e;
+  e = error_of(json::parse(R"({"xyz.nothing_like_it": 1})"));  // no near name: no suggestion
+  EXPECT_TRUE(has(e, "no parameter named 'xyz.nothing_like_it'") && !has(e, "did you mean")) << e;
   e = error_of(json::parse(R"({"ol.mass": -3})"));
   EXPECT_TRUE(has(e, "parameters.ol.mass") && has(e, "must be positive")) << e;
   e = error_of(json::parse(R"({"ol.mass": {"unit": "slug"}})"));

@@ -50,6 +50,7 @@
 #include <nlohmann/json.hpp>
 
 #include "easy/core/errors.hpp"
+#include "easy/core/nearest_name.hpp"
 #include "easy/core/model.hpp"
 #include "easy/detail/aggregate.hpp"
 #include "easy/detail/numeric_field.hpp"
@@ -289,8 +290,14 @@ std::vector<std::string> apply_json_parameters(System& sys, const nlohmann::json
     }
     for (const auto& target : targets) {
       const std::string* declared_unit = unit_of(target);
-      if (declared_unit == nullptr)
-        throw data_error(api + here + ": the model has no parameter named '" + target + "'");
+      if (declared_unit == nullptr) {
+        std::vector<std::string> names;
+        names.reserve(declared.size());
+        for (const auto& e : declared) names.push_back(e.name);
+        const std::string near = nearest_name(target, names);
+        throw data_error(api + here + ": the model has no parameter named '" + target + "'" +
+                         (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
+      }
       if (!unit.empty() && unit != *declared_unit)
         throw data_error(api + here + ": unit \"" + unit + "\" does not match \"" +
                          *declared_unit + "\" of " + target);
