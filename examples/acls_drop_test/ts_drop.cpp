@@ -1,6 +1,7 @@
 // The ACLS drop test on the elastic trunk TS (ts_drop.hpp): model, data loading, trim, drop.
 #include "ts_drop.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -90,13 +91,27 @@ easy::time_history drop_history(const std::string& data_path, double sink_ftps, 
   ts_system sys;
   const double weight = load(sys, easy::read_json_file(data_path), "'" + data_path + "'");
   // Initial guess: the TK example's equilibrium pressures at a height just below touchdown,
-  // settled by a 4 s run (pitch held: the trim holds q = 0) so that the trim starts near it.
+  // settled (pitch held: the trim holds q = 0). TS on this data set keeps a sustained heave
+  // oscillation about its equilibrium, so the state at a fixed settling time is a phase of that
+  // cycle, and from the high-pressure phases the trim finds no descent direction (after 4 s: the
+  // trunk at 145 psfg carrying 1.18 W; the least unsteady phase, 149 psfg, fails too). The start
+  // is the state of the lowest trunk pressure between 4 and 8 s, sampled every 0.1 s.
   sys.set_initial("rb.z", -1.75);
   sys.set_initial("ts.pt", 200);
   sys.set_initial("ts.pc", 140);
-  const easy::simulation_options settle{.t1 = 4.0, .method = easy::integrator::bdf, .rtol = 1e-6,
-                                        .atol = 1e-8, .print_interval = 1.0, .record = {"rb.h"}};
-  sys.set_initial_state(easy::simulate<easy::compile_only<easy::integrator::bdf>>(sys, settle).final_state);
+  auto settle = [&](double t0, double t1, double every) {
+    const easy::simulation_options o{.t0 = t0, .t1 = t1, .method = easy::integrator::bdf, .rtol = 1e-6,
+                                     .atol = 1e-8, .print_interval = every, .record = {"ts.pt"}};
+    return easy::simulate<easy::compile_only<easy::integrator::bdf>>(sys, o);
+  };
+  sys.set_initial_state(settle(0, 4, 4).final_state);
+  const auto x4 = sys.initial_state();
+  const auto cycle = settle(4, 8, 0.1);
+  const auto& pt = cycle.history.column("ts.pt");
+  const auto lowest = static_cast<std::size_t>(std::min_element(pt.begin(), pt.end()) - pt.begin());
+  const double t_start = cycle.history.time()[lowest];
+  if (t_start > 4) sys.set_initial_state(settle(4, t_start, t_start - 4).final_state);
+  else sys.set_initial_state(x4);
   if (std::getenv("ACLS_TS_DEBUG") != nullptr) {
     const auto xs = sys.initial_state();
     std::fprintf(stderr, "ts_drop: settled h = %.4f ft, p_t %.2f, p_c %.2f psfg, n %.4f\n",
