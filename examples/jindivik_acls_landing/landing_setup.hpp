@@ -99,6 +99,7 @@ struct landing_data {
   nlohmann::json flight, acls;
   run_options run{};
   landing_limits limits{};
+  std::string acls_file = "the ACLS data";  ///< the ACLS file as errors name it ("'path'")
 };
 
 namespace detail {
@@ -314,6 +315,7 @@ inline void validate(const landing_limits& L, const std::string& file) {
 inline landing_data read_data(const std::string& flight_path, const std::string& acls_path) {
   landing_data d{jindivik::read_data_file(flight_path), easy::read_json_file(acls_path)};
   const std::string file = "'" + acls_path + "'";
+  d.acls_file = file;
   easy::json_section top(d.acls, file);
   for (const char* doc : {"description", "units", "sources"}) top.allow(doc);
   (void)easy::json_object_member(d.acls, "parameters", file);
@@ -512,7 +514,7 @@ inline void configure(landing_system& sys, const landing_data& d, const run_opti
   engine.bleed_t_table = detail::table1d(a, "eng.bleed_t_table");
   sys.set_params<"eng">(engine);
   // air supply and trunk: numeric parameters by name, then the fan maps and the trunk geometry
-  easy::apply_json_parameters(sys, a.at("parameters"), "parameters");
+  easy::apply_json_parameters(sys, a.at("parameters"), d.acls_file + ": parameters");
   auto fan = sys.params<"fan">();
   fan.wc = turbine_table(number(a, "fan_maps", "turbine_choked_flow", "lb/s"));
   fan.tot = fan_table(number(a, "fan_maps", "free_delivery", "lb/min"),

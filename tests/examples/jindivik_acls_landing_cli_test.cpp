@@ -120,6 +120,9 @@ TEST(JindivikAclsLandingCli, DataFilesRefuseWhatTheyCannotUse) {
   expect_refused(acls("film_gapp", [](json& d) { d["trunk"]["film_gapp"] = d["trunk"]["film_gap"]; }),
                  "': trunk.film_gapp: unknown key (did you mean \"film_gap\"?)");
   expect_refused(acls("top", [](json& d) { d["limit"] = d["limits"]; }), "': limit: unknown key (did you mean \"limits\"?)");
+  expect_refused(acls("parameter_name", [&](json& d) { rename(d["parameters"], "duct.length", "duct.lenght"); }),
+                 "landing_cli_parameter_name.json': parameters.duct.lenght: the model has no parameter named "
+                 "'duct.lenght' (did you mean 'duct.length'?)");
   expect_refused(acls("unit_typo", [](json& d) { d["run"]["weight"]["unti"] = "lb"; }),
                  "': run.weight.unti: unknown key (did you mean \"unit\"?)");
   expect_refused(acls("table_member", [](json& d) { d["tables"]["eng.bleed_p_table"]["ff"] = json::array({1}); }),
